@@ -1,0 +1,83 @@
+cmake_minimum_required(VERSION 3.20)
+project(walker VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+# No -ffast-math: results must be bit-identical across runs and thread counts.
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+# --- Dependencies: Debian packages only, nothing downloaded at build time.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+pkg_get_variable(ODE_PRECISION ode precision)
+if(NOT ODE_PRECISION STREQUAL "dDOUBLE")
+  message(FATAL_ERROR "ODE must be built in double precision (found '${ODE_PRECISION}')")
+endif()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(NLopt REQUIRED)
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(GTest REQUIRED)
+find_package(Threads REQUIRED)
+
+# --- Build facts recorded in every result table's context block.
+execute_process(COMMAND git rev-parse --short=12 HEAD
+  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE WALKER_GIT_COMMIT
+  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
+if(NOT WALKER_GIT_COMMIT)
+  set(WALKER_GIT_COMMIT "unknown")
+endif()
+configure_file(core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/core/build_info.hpp @ONLY)
+
+# Default data locations: the read-only reference folder beside the checkout,
+# and the committed learned gait.
+set(WALKER_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "thesis reference folder")
+set(WALKER_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
+
+# --- Libraries. Dependencies point one way: core <- sim <- search <- experiments.
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+add_library(walker_core STATIC ${CORE_SOURCES})
+target_include_directories(walker_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
+target_link_libraries(walker_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_compile_definitions(walker_core PUBLIC
+  WALKER_REFERENCE_DIR="${WALKER_REFERENCE_DIR}" WALKER_SOURCE_DIR="${WALKER_SOURCE_DIR}")
+
+file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
+add_library(walker_sim STATIC ${SIM_SOURCES})
+target_link_libraries(walker_sim PUBLIC walker_core PkgConfig::ODE Threads::Threads)
+
+file(GLOB SEARCH_SOURCES CONFIGURE_DEPENDS search/*.cpp)
+add_library(walker_search STATIC ${SEARCH_SOURCES})
+target_link_libraries(walker_search PUBLIC walker_sim NLopt::nlopt OpenMP::OpenMP_CXX)
+
+file(GLOB EXPERIMENTS_SOURCES CONFIGURE_DEPENDS experiments/*.cpp)
+list(FILTER EXPERIMENTS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+add_library(walker_experiments STATIC ${EXPERIMENTS_SOURCES})
+target_link_libraries(walker_experiments PUBLIC walker_search)
+
+add_executable(walker experiments/main.cpp)
+target_link_libraries(walker PRIVATE walker_experiments)
+
+# --- Tests: one GoogleTest executable per tests/<lib>/test_*.cpp file.
+enable_testing()
+include(GoogleTest)
+foreach(lib core sim search experiments)
+  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/${lib}/test_*.cpp)
+  foreach(src ${TEST_SOURCES})
+    get_filename_component(name ${src} NAME_WE)
+    set(target ${lib}_${name})
+    add_executable(${target} ${src})
+    if(lib STREQUAL "experiments")
+      target_link_libraries(${target} PRIVATE walker_experiments GTest::gtest_main)
+    else()
+      target_link_libraries(${target} PRIVATE walker_${lib} GTest::gtest_main)
+    endif()
+    target_compile_definitions(${target} PRIVATE WALKER_BINARY="$<TARGET_FILE:walker>")
+    add_dependencies(${target} walker)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+  endforeach()
+endforeach()
