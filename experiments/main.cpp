@@ -1,0 +1,2 @@
+// walker: the command line of the workbench.
+int main() { return 0; }
