@@ -19,8 +19,8 @@ struct SensorFrame {
   double t_s = 0.0;
   std::array<double, 8> sole_force_N{};  // normal force at each sole corner, >= 0
   std::array<double, 3> gyro_rad_s{};    // torso angular velocity, torso frame (x fwd, y left, z up)
-  double tilt_roll_rad = 0.0;            // torso roll w.r.t. gravity, + = leaning to the robot's left (+y)
-  double tilt_pitch_rad = 0.0;           // torso pitch w.r.t. gravity, + = leaning forward
+  double tilt_roll_rad = 0.0;            // torso roll w.r.t. gravity, right-handed about x: + = top leans to the right (-y)
+  double tilt_pitch_rad = 0.0;           // torso pitch w.r.t. gravity, right-handed about y: + = top leans forward (+x)
   std::array<double, 3> com_m{};         // whole-body centre of mass, ground frame
   std::array<double, 3> com_velocity_mps{};
   std::array<std::array<double, 3>, 2> foot_position_m{};  // ankle centres [left, right], ground frame
