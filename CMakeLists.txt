@@ -38,24 +38,34 @@ configure_file(core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/core/build_i
 set(WALKER_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "thesis reference folder")
 set(WALKER_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
+# A library whose folder holds no source yet still gets a target.
+file(WRITE ${CMAKE_BINARY_DIR}/generated/empty.cpp "// intentionally empty\n")
+function(walker_sources out dir)
+  file(GLOB found CONFIGURE_DEPENDS ${dir}/*.cpp)
+  list(FILTER found EXCLUDE REGEX ".*/main\\.cpp$")
+  if(NOT found)
+    set(found ${CMAKE_BINARY_DIR}/generated/empty.cpp)
+  endif()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+
 # --- Libraries. Dependencies point one way: core <- sim <- search <- experiments.
-file(GLOB CORE_SOURCES CONFIGURE_DEPENDS core/*.cpp)
+walker_sources(CORE_SOURCES core)
 add_library(walker_core STATIC ${CORE_SOURCES})
 target_include_directories(walker_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(walker_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 target_compile_definitions(walker_core PUBLIC
   WALKER_REFERENCE_DIR="${WALKER_REFERENCE_DIR}" WALKER_SOURCE_DIR="${WALKER_SOURCE_DIR}")
 
-file(GLOB SIM_SOURCES CONFIGURE_DEPENDS sim/*.cpp)
+walker_sources(SIM_SOURCES sim)
 add_library(walker_sim STATIC ${SIM_SOURCES})
 target_link_libraries(walker_sim PUBLIC walker_core PkgConfig::ODE Threads::Threads)
 
-file(GLOB SEARCH_SOURCES CONFIGURE_DEPENDS search/*.cpp)
+walker_sources(SEARCH_SOURCES search)
 add_library(walker_search STATIC ${SEARCH_SOURCES})
 target_link_libraries(walker_search PUBLIC walker_sim NLopt::nlopt OpenMP::OpenMP_CXX)
 
-file(GLOB EXPERIMENTS_SOURCES CONFIGURE_DEPENDS experiments/*.cpp)
-list(FILTER EXPERIMENTS_SOURCES EXCLUDE REGEX ".*/main\\.cpp$")
+walker_sources(EXPERIMENTS_SOURCES experiments)
 add_library(walker_experiments STATIC ${EXPERIMENTS_SOURCES})
 target_link_libraries(walker_experiments PUBLIC walker_search)
 
