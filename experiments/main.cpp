@@ -1,2 +1,34 @@
-// walker: the command line of the workbench.
-int main() { return 0; }
+// walker: the command line of the workbench. `walker --help` lists the subcommands.
+#include <iostream>
+#include <string>
+
+#include "core/config_reader.hpp"
+#include "experiments/cli_args.hpp"
+#include "experiments/commands.hpp"
+
+int main(int argc, char** argv) {
+  using namespace walker;
+  const std::string name = argc > 1 ? argv[1] : "--help";
+  if (name == "--help" || name == "-h" || name == "help") {
+    std::cout << "usage: walker <command> [options]   (walker <command> --help for its options)\n\ncommands:\n";
+    for (const auto& c : commands()) std::cout << "  " << c.name << std::string(16 - std::string(c.name).size(), ' ') << c.summary << "\n";
+    return argc > 1 ? 0 : 2;
+  }
+  for (const auto& c : commands()) {
+    if (name != c.name) continue;
+    try {
+      return c.run(Args(argv + 2, argv + argc));
+    } catch (const UsageError& e) {
+      std::cerr << "walker " << name << ": " << e.what() << "\n";
+      return 2;
+    } catch (const ConfigError& e) {
+      std::cerr << "walker " << name << ": " << e.what() << "\n";
+      return 2;
+    } catch (const std::exception& e) {
+      std::cerr << "walker " << name << ": error: " << e.what() << "\n";
+      return 1;
+    }
+  }
+  std::cerr << "walker: unknown command '" << name << "' (walker --help lists them)\n";
+  return 2;
+}

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "core/dof.hpp"
+#include "core/walk_csv.hpp"
 #include "sim/fall_detector.hpp"
 #include "sim/hoap2_model.hpp"
 #include "sim/physics_settings.hpp"
@@ -17,6 +18,9 @@ struct Trajectory {
   std::vector<double> t_s;
   std::vector<DofArray> angle_rad;
 };
+
+// The driven DOFs' columns of the walk file (arms are held, see hoap2_model.cpp).
+Trajectory trajectory_from_csv(const WalkCsv& csv);
 
 struct ReplayOptions {
   double wait_s = 2.5;

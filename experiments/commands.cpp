@@ -1,0 +1,18 @@
+#include "experiments/commands.hpp"
+
+namespace walker {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> list = {
+      {"reproduce", "run the thesis tables and write results/ side by side with the thesis", cmd_reproduce},
+      {"run", "one closed-loop trial (CPG + reflexes) under one condition", cmd_run},
+      {"learn", "learn the CPG from the walk file and write the gait file", cmd_learn},
+      {"stand", "stand still and report mass and the eight sole sensors", cmd_stand},
+      {"replay", "replay the real walk open loop on the model", cmd_replay},
+      {"physics-study", "compare steppers and step sizes (the dt study)", cmd_physics_study},
+      {"bench", "steps per second and real-time factor, settings side by side", cmd_bench},
+  };
+  return list;
+}
+
+}  // namespace walker
