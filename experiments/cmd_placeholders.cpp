@@ -10,9 +10,4 @@ int cmd_learn(const Args&) {
   return 1;
 }
 
-int cmd_run(const Args&) {
-  std::cerr << "walker run: not implemented yet\n";
-  return 1;
-}
-
 }  // namespace walker

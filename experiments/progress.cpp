@@ -10,8 +10,12 @@ namespace walker {
 
 std::string format_duration(double seconds) {
   if (!std::isfinite(seconds) || seconds < 0) return "?";
-  const long s = std::lround(seconds);
   char buf[32];
+  if (seconds < 9.95) {  // tenths while they matter
+    std::snprintf(buf, sizeof buf, "%.1fs", seconds);
+    return buf;
+  }
+  const long s = std::lround(seconds);
   if (s < 60) {
     std::snprintf(buf, sizeof buf, "%lds", s);
   } else if (s < 3600) {

@@ -61,7 +61,7 @@ class Progress {
   bool finished_ = false;
 };
 
-// "0s", "59s", "3m05s", "1h02m": short enough for a status line.
+// "0.4s", "59s", "3m05s", "1h02m": short enough for a status line.
 std::string format_duration(double seconds);
 
 }  // namespace walker

@@ -1,0 +1,52 @@
+#include "search/trial_json.hpp"
+
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "search/result_table.hpp"
+
+namespace walker {
+
+nlohmann::ordered_json to_json(const TrialResult& r) {
+  nlohmann::ordered_json j;
+  j["status"] = to_string(r.status);
+  j["fall_cause"] = r.fall_cause;
+  put_number(j, "walk_time_s", r.walk_time_s);
+  put_number(j, "distance_m", r.distance_m);
+  put_number(j, "mean_speed_mps", r.mean_speed_mps);
+  put_number(j, "lateral_m", r.lateral_m);
+  put_number(j, "heading_change_rad", r.heading_change_rad);
+  put_number(j, "turn_radius_m", r.turn_radius_m);
+  put_number(j, "cop_variance_N2", r.cop_variance_N2);
+  put_number(j, "tilt_roll_rms_rad", r.tilt_roll_rms_rad);
+  put_number(j, "tilt_pitch_rms_rad", r.tilt_pitch_rms_rad);
+  put_number(j, "tilt_roll_max_rad", r.tilt_roll_max_rad);
+  put_number(j, "tilt_pitch_max_rad", r.tilt_pitch_max_rad);
+  put_number(j, "energy_J", r.energy_J);
+  j["steps_taken"] = r.steps_taken;
+  j["physics_steps"] = r.physics_steps;
+  return j;
+}
+
+std::string recording_csv(const TrialRecording& rec) {
+  std::ostringstream o;
+  o << std::setprecision(std::numeric_limits<double>::max_digits10);
+  o << "t_s";
+  for (const char* what : {"alpha", "theta", "angle"})
+    for (const auto& n : kDofThesisNames) o << ',' << what << '_' << n << "_rad";
+  for (int k = 0; k < 8; ++k) o << ",S" << k << "_N";
+  o << ",cop_left_N,cop_right_N,torso_x_m,torso_y_m,torso_z_m,tilt_roll_rad,tilt_pitch_rad,stance\n";
+  for (size_t i = 0; i < rec.t_s.size(); ++i) {
+    o << rec.t_s[i];
+    for (const auto* series : {&rec.alpha_rad, &rec.theta_rad, &rec.angle_rad})
+      for (double v : (*series)[i]) o << ',' << v;
+    for (double v : rec.sole_force_N[i]) o << ',' << v;
+    o << ',' << rec.lateral_cop_N[i][0] << ',' << rec.lateral_cop_N[i][1];
+    for (double v : rec.torso_position_m[i]) o << ',' << v;
+    o << ',' << rec.tilt_rad[i][0] << ',' << rec.tilt_rad[i][1] << ',' << rec.stance[i] << '\n';
+  }
+  return o.str();
+}
+
+}  // namespace walker

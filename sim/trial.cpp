@@ -1,0 +1,158 @@
+#include "sim/trial.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "core/reflex_set.hpp"
+#include "core/support_phase.hpp"
+#include "sim/circle_fit.hpp"
+#include "sim/robot_sim.hpp"
+#include "sim/stand.hpp"
+
+namespace walker {
+
+const char* to_string(TrialStatus s) {
+  switch (s) {
+    case TrialStatus::walking: return "walking";
+    case TrialStatus::fell: return "fell";
+    case TrialStatus::diverged: return "diverged";
+  }
+  return "?";
+}
+
+namespace {
+
+double yaw_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+struct Accumulator {
+  double sum = 0.0, sum_sq = 0.0;
+  long n = 0;
+  void add(double v) {
+    sum += v;
+    sum_sq += v * v;
+    ++n;
+  }
+  double variance() const { return n > 1 ? std::max(0.0, sum_sq / n - (sum / n) * (sum / n)) : 0.0; }
+  double rms() const { return n > 0 ? std::sqrt(sum_sq / n) : 0.0; }
+};
+
+}  // namespace
+
+TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait> gait, const Condition& c,
+                      const ReflexGains& gains, const TrialOptions& o) {
+  CpgSettings cpg_settings = o.cpg;
+  cpg_settings.start_phase_rad = c.start_phase_rad;
+  CpgNetwork cpg(gait, cpg_settings);
+  cpg.set_frequency_multiplier(c.backwards ? -c.speed : c.speed);  // thesis 4.3
+  cpg.set_amplitude_multiplier(c.amplitude);
+
+  RobotPlacement place;
+  place.pose_rad = cpg.targets();  // the offset pose: the CPG at rest
+  RobotSim robot(model, o.physics, gravity_vector(c.gravity_mps2, c.slope_deg * M_PI / 180.0), place);
+  ReflexSet reflexes(gains, o.scales);
+  SupportPhaseConfig sp;
+  sp.body_weight_N = robot.total_mass_kg() * c.gravity_mps2;
+  SupportPhase support(sp);
+
+  TrialResult r;
+  if (o.record) r.recording = std::make_shared<TrialRecording>();
+  const long steps_per_control = std::max(1L, std::lround(o.control_dt_s / o.physics.dt_s));
+  const double control_dt = steps_per_control * o.physics.dt_s;
+  const long settle_steps = std::lround(o.settle_s / o.physics.dt_s);
+  for (long i = 0; i < settle_steps; ++i) robot.step();
+  const double t_start = robot.time_s();
+
+  const Eigen::Vector3d p0 = robot.torso_position_m();
+  double yaw_prev = yaw_of(robot.torso_rotation()), heading = 0.0;
+  Accumulator cop, roll, pitch;
+  double roll_max = 0.0, pitch_max = 0.0;
+  std::vector<double> path_x, path_y;
+  const long n_control = std::lround(c.duration_s / control_dt);
+  const long record_every = std::max(1L, std::lround(o.record_dt_s / control_dt));
+  DofArray theta{};
+
+  for (long k = 0; k < n_control && r.status == TrialStatus::walking; ++k) {
+    SensorFrame frame = robot.sensors();
+    frame.t_s = robot.time_s() - t_start;
+    const SupportState sup = support.update(frame);
+    for (int f = 0; f < 2; ++f) r.steps_taken += sup.events.landed[f] ? 1 : 0;
+    const DofArray& alpha = cpg.step(control_dt);
+    const ReflexOutput out = reflexes.step(frame, sup, cpg.left_hip1_phase_rad(), control_dt);
+    cpg.set_hip2_radius_input(out.hip2_radius_input_G);  // eq. 23-24, from the next step
+    for (int d = 0; d < kDofCount; ++d) theta[d] = alpha[d] + out.beta_rad[d];  // eq. 14
+    robot.set_targets(theta);
+
+    // Metrics of this control step.
+    if (sup.stance == Stance::left) cop.add(lateral_cop_N(frame, Side::left));
+    if (sup.stance == Stance::right) cop.add(lateral_cop_N(frame, Side::right));
+    roll.add(frame.tilt_roll_rad);
+    pitch.add(frame.tilt_pitch_rad);
+    roll_max = std::max(roll_max, std::abs(frame.tilt_roll_rad));
+    pitch_max = std::max(pitch_max, std::abs(frame.tilt_pitch_rad));
+    const Eigen::Vector3d p = robot.torso_position_m();
+    path_x.push_back(p.x());
+    path_y.push_back(p.y());
+    if (r.recording && k % record_every == 0) {
+      TrialRecording& rec = *r.recording;
+      rec.t_s.push_back(frame.t_s);
+      rec.alpha_rad.push_back(alpha);
+      rec.theta_rad.push_back(robot.targets());
+      rec.angle_rad.push_back(frame.joint_angle_rad);
+      rec.sole_force_N.push_back(frame.sole_force_N);
+      rec.lateral_cop_N.push_back({lateral_cop_N(frame, Side::left), lateral_cop_N(frame, Side::right)});
+      rec.torso_position_m.push_back({p.x(), p.y(), p.z()});
+      rec.tilt_rad.push_back({frame.tilt_roll_rad, frame.tilt_pitch_rad});
+      rec.stance.push_back(static_cast<int>(sup.stance));
+    }
+
+    for (long i = 0; i < steps_per_control; ++i) {
+      robot.step();
+      ++r.physics_steps;
+      const DofArray& tau = robot.motor_torques_Nm();
+      const DofArray omega = robot.joint_rates_rad_s();
+      for (int d = 0; d < kDofCount; ++d) r.energy_J += std::abs(tau[d] * omega[d]) * o.physics.dt_s;
+      if (!robot.state_is_finite()) {
+        r.status = TrialStatus::diverged;
+        r.fall_cause = "diverged";
+        break;
+      }
+      const FallCause cause = detect_fall(robot, o.fall);
+      if (cause != FallCause::none) {
+        r.status = TrialStatus::fell;
+        r.fall_cause = to_string(cause);
+        break;
+      }
+    }
+    if (r.status == TrialStatus::walking) {
+      const double yaw = yaw_of(robot.torso_rotation());
+      heading += std::remainder(yaw - yaw_prev, 2.0 * M_PI);
+      yaw_prev = yaw;
+    }
+  }
+
+  r.walk_time_s = std::min(c.duration_s, robot.time_s() - t_start);
+  if (r.status == TrialStatus::diverged) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    r.distance_m = r.mean_speed_mps = r.lateral_m = r.turn_radius_m = nan;
+    r.heading_change_rad = heading;
+  } else {
+    const Eigen::Vector3d d = robot.torso_position_m() - p0;
+    r.distance_m = d.x();
+    r.lateral_m = d.y();
+    r.mean_speed_mps = r.walk_time_s > 0 ? r.distance_m / r.walk_time_s : 0.0;
+    r.heading_change_rad = heading;
+    r.turn_radius_m = std::numeric_limits<double>::quiet_NaN();
+    if (std::abs(heading) > 1.0) {
+      const Circle circle = fit_circle(path_x, path_y);
+      if (circle.ok) r.turn_radius_m = circle.radius_m;
+    }
+  }
+  r.cop_variance_N2 = cop.variance();
+  r.tilt_roll_rms_rad = roll.rms();
+  r.tilt_pitch_rms_rad = pitch.rms();
+  r.tilt_roll_max_rad = roll_max;
+  r.tilt_pitch_max_rad = pitch_max;
+  return r;
+}
+
+}  // namespace walker

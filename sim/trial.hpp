@@ -1,0 +1,68 @@
+#pragma once
+// The walker kernel: run_trial(model, gait, condition, gains, options) -> TrialResult.
+// A pure function: the model and the gait are const and shared; the robot, the CPG
+// and the reflexes are created inside and belong to the trial alone.
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "core/cpg_network.hpp"
+#include "core/gait_file.hpp"
+#include "core/reflex_gains.hpp"
+#include "core/reflex_scales.hpp"
+#include "sim/condition.hpp"
+#include "sim/fall_detector.hpp"
+#include "sim/hoap2_model.hpp"
+#include "sim/physics_settings.hpp"
+
+namespace walker {
+
+struct TrialOptions {
+  PhysicsSettings physics;
+  double control_dt_s = 0.01;   // controller rate (the walk file's 100 Hz)
+  double settle_s = 0.5;        // hold the start pose before the CPG starts
+  CpgSettings cpg;              // ramp_s: the start from rest
+  ReflexScales scales;          // thesis gain units -> SI (core/reflex_scales.hpp)
+  FallCriteria fall;
+  bool record = false;
+  double record_dt_s = 0.01;
+};
+
+enum class TrialStatus { walking, fell, diverged };
+const char* to_string(TrialStatus s);
+
+// Time series for figures (thesis Fig. 13-35). One sample per record_dt_s.
+struct TrialRecording {
+  std::vector<double> t_s;
+  std::vector<DofArray> alpha_rad;    // CPG output
+  std::vector<DofArray> theta_rad;    // desired = alpha + beta
+  std::vector<DofArray> angle_rad;    // real (measured)
+  std::vector<std::array<double, 8>> sole_force_N;
+  std::vector<std::array<double, 2>> lateral_cop_N;  // left, right foot (eq. 15's c)
+  std::vector<std::array<double, 3>> torso_position_m;
+  std::vector<std::array<double, 2>> tilt_rad;       // roll, pitch
+  std::vector<int> stance;                           // core/support_phase.hpp Stance
+};
+
+struct TrialResult {
+  TrialStatus status = TrialStatus::walking;
+  std::string fall_cause = "none";
+  double walk_time_s = 0.0;          // from the CPG start to the fall or the end
+  double distance_m = 0.0;           // torso displacement along the start heading (+x)
+  double mean_speed_mps = 0.0;       // distance / walk time
+  double lateral_m = 0.0;
+  double heading_change_rad = 0.0;   // unwrapped torso yaw change
+  double turn_radius_m = 0.0;        // circle fitted to the torso path; NaN unless |heading| > 1 rad
+  double cop_variance_N2 = 0.0;      // stance foot lateral CoP c (eq. 15) in single support, N^2
+  double tilt_roll_rms_rad = 0.0, tilt_pitch_rms_rad = 0.0;
+  double tilt_roll_max_rad = 0.0, tilt_pitch_max_rad = 0.0;
+  double energy_J = 0.0;             // sum |tau omega| dt over the driven joints
+  int steps_taken = 0;               // landings detected
+  long physics_steps = 0;
+  std::shared_ptr<TrialRecording> recording;  // only with options.record
+};
+
+TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait> gait, const Condition& condition,
+                      const ReflexGains& gains, const TrialOptions& options);
+
+}  // namespace walker
