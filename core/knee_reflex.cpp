@@ -1,0 +1,80 @@
+#include "core/knee_reflex.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace walker {
+
+namespace {
+
+double sigmoid(double x) { return 1.0 / (1.0 + std::exp(-x)); }
+
+}  // namespace
+
+double knee_profile_end_s(const KneeProfile& p) {
+  switch (p.variant) {
+    case KneeVariant::eq18_step: return p.duration_s;
+    case KneeVariant::eq20_ramp: return 2.0 * p.delta_s + p.duration_s;
+    case KneeVariant::eq21_sigmoid: return p.delta_s + p.duration_s + 40.0 / p.k_per_s;
+  }
+  return 0.0;
+}
+
+double knee_profile_rad(const KneeProfile& p, double tau_s) {
+  if (tau_s < 0.0 || tau_s >= knee_profile_end_s(p)) return 0.0;
+  const double amplitude_rad = p.rate_rad_s * p.delta_s;
+  switch (p.variant) {
+    case KneeVariant::eq18_step: return amplitude_rad;  // eq. 18, 0 <= tau < eps
+    case KneeVariant::eq20_ramp: {
+      // eq. 20 integrated: rate x (time spent in the rising window - time spent in the falling one).
+      const double up_s = std::clamp(tau_s, 0.0, p.delta_s);
+      const double down_s = std::clamp(tau_s - p.delta_s - p.duration_s, 0.0, p.delta_s);
+      return p.rate_rad_s * up_s - p.rate_rad_s * down_s;
+    }
+    case KneeVariant::eq21_sigmoid:  // eq. 21
+      return amplitude_rad * (sigmoid(2.0 * p.k_per_s * (tau_s - p.delta_s)) -
+                              sigmoid(2.0 * p.k_per_s * (tau_s - p.delta_s - p.duration_s)));
+  }
+  return 0.0;
+}
+
+void KneeReflex::reset() {
+  active_ = {};
+  t0_s_ = {kNever_s, kNever_s};
+}
+
+std::array<double, 2> KneeReflex::step(const SupportState& support) {
+  std::array<double, 2> beta{};
+  for (Side side : {Side::left, Side::right}) {
+    const int i = foot_index(side);
+    // Profile over: exactly 0 from here, and free to fire again in this very step.
+    if (active_[i] && support.t_s - t0_s_[i] >= knee_profile_end_s(profile_)) active_[i] = false;
+    if (!active_[i] && support.events.single_support_start[i] && support.landed_last(side)) {
+      active_[i] = true;
+      t0_s_[i] = support.single_support_start_t_s[i];
+    }
+    if (active_[i]) beta[i] = knee_profile_rad(profile_, support.t_s - t0_s_[i]);
+  }
+  return beta;
+}
+
+const char* to_string(KneeVariant v) {
+  switch (v) {
+    case KneeVariant::eq18_step: return "eq18";
+    case KneeVariant::eq20_ramp: return "eq20";
+    case KneeVariant::eq21_sigmoid: return "eq21";
+  }
+  return "?";
+}
+
+KneeVariant parse_knee_variant(const char* name) {
+  const std::string s(name);
+  if (s == "eq18") return KneeVariant::eq18_step;
+  if (s == "eq20") return KneeVariant::eq20_ramp;
+  if (s == "eq21") return KneeVariant::eq21_sigmoid;
+  throw std::invalid_argument("unknown knee variant '" + s + "' (eq18|eq20|eq21)");
+}
+
+}  // namespace walker
