@@ -227,7 +227,12 @@ RobotSim::RobotSim(const Hoap2Model& model, const PhysicsSettings& physics,
   //    feet on the origin and lift the lowest sole point to the requested clearance.
   const std::vector<Isometry3d> start = link_frames(model, placement.pose_rad);
   Isometry3d fix = Isometry3d::Identity();
-  if (placement.level_left_foot) fix.linear() = start[s.foot_link[0]].linear().transpose();
+  if (placement.level_foot) {
+    // The foot that stands: the one whose sole centre is lower with the torso upright.
+    const Vector3d sole_centre(0.5 * (model.sole_x_range_m[0] + model.sole_x_range_m[1]), 0.0, model.sole_z_m);
+    const int standing = (start[s.foot_link[0]] * sole_centre).z() <= (start[s.foot_link[1]] * sole_centre).z() ? 0 : 1;
+    fix.linear() = start[s.foot_link[standing]].linear().transpose();
+  }
   double lowest = 1e9;
   Vector3d feet_mid = Vector3d::Zero();
   for (int side = 0; side < 2; ++side) {

@@ -18,7 +18,7 @@ namespace walker {
 struct RobotPlacement {
   DofArray pose_rad{};               // initial angles of the driven DOFs
   double sole_clearance_m = 0.0;     // gap between the lowest sole point and the ground
-  bool level_left_foot = true;       // turn the whole robot so the left sole is flat
+  bool level_foot = true;            // turn the whole robot so the lower foot's sole is flat
 };
 
 struct ContactSummary {

@@ -5,6 +5,7 @@
 
 #include "core/reflex_set.hpp"
 #include "core/support_phase.hpp"
+#include "core/turning.hpp"
 #include "sim/circle_fit.hpp"
 #include "sim/robot_sim.hpp"
 #include "sim/stand.hpp"
@@ -62,6 +63,9 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
   for (long i = 0; i < settle_steps; ++i) robot.step();
   const double t_start = robot.time_s();
 
+  const double left_hip1_amplitude = gait->dofs[index(Dof::l_hip1)].oscillators.empty()
+                                         ? 1.0
+                                         : gait->dofs[index(Dof::l_hip1)].oscillators[0].amplitude_rad;
   const Eigen::Vector3d p0 = robot.torso_position_m();
   double yaw_prev = yaw_of(robot.torso_rotation()), heading = 0.0;
   Accumulator cop, roll, pitch;
@@ -77,7 +81,8 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
     const SupportState sup = support.update(frame);
     for (int f = 0; f < 2; ++f) r.steps_taken += sup.events.landed[f] ? 1 : 0;
     const DofArray& alpha = cpg.step(control_dt);
-    const ReflexOutput out = reflexes.step(frame, sup, cpg.left_hip1_phase_rad(), control_dt);
+    const double turn_phase = turning_phase_from_cpg(cpg.left_hip1_phase_rad(), left_hip1_amplitude);
+    const ReflexOutput out = reflexes.step(frame, sup, turn_phase, control_dt);
     cpg.set_hip2_radius_input(out.hip2_radius_input_G);  // eq. 23-24, from the next step
     for (int d = 0; d < kDofCount; ++d) theta[d] = alpha[d] + out.beta_rad[d];  // eq. 14
     robot.set_targets(theta);

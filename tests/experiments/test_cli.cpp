@@ -1,0 +1,100 @@
+// The walker command line: exit codes 0 / 1 / 2 and messages that name the culprit.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Outcome {
+  int code;
+  std::string output;  // stdout and stderr
+};
+
+Outcome walker(const std::string& args) {
+  const std::string cmd = std::string(WALKER_BINARY) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+std::string temp_file(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / ("walker_cli_" + name);
+  std::ofstream(path) << text;
+  return path.string();
+}
+
+}  // namespace
+
+TEST(Cli, HelpAndUnknownCommand) {
+  EXPECT_EQ(walker("--help").code, 0);
+  const Outcome o = walker("fly");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("unknown command 'fly'"), std::string::npos);
+}
+
+TEST(Cli, EverySubcommandHasHelpWithUnits) {
+  for (const char* c : {"reproduce", "run", "learn", "stand", "replay", "physics-study", "bench"}) {
+    const Outcome o = walker(std::string(c) + " --help");
+    EXPECT_EQ(o.code, 0) << c;
+    EXPECT_NE(o.output.find("usage: walker"), std::string::npos) << c;
+  }
+  const Outcome run = walker("run --help");
+  EXPECT_NE(run.output.find("--slope_deg [deg]"), std::string::npos);
+  EXPECT_NE(run.output.find("--B_ankle"), std::string::npos);
+}
+
+TEST(Cli, BadOptionsAreUsageErrors) {
+  Outcome o = walker("stand --bogus 1");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("--bogus"), std::string::npos);
+  o = walker("stand --seconds abc");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("--seconds"), std::string::npos);
+  o = walker("run --B_ankle nan");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("--B_ankle"), std::string::npos);
+  o = walker("run --slope_deg 90");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("outside"), std::string::npos);
+}
+
+TEST(Cli, ConfigErrorsNameFileAndKey) {
+  Outcome o = walker("run --config /nonexistent/run.json");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("/nonexistent/run.json"), std::string::npos);
+  const std::string bad = temp_file("bad.json", R"({"gains": {"B_knee": 300, "B_kneee": 1}})");
+  o = walker("run --config " + bad);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("gains.B_kneee"), std::string::npos) << o.output;
+  const std::string range = temp_file("range.json", R"({"condition": {"speed": -3}})");
+  o = walker("run --config " + range);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("condition.speed"), std::string::npos) << o.output;
+  const std::string type = temp_file("type.json", R"({"reflexes": {"knee": "yes"}})");
+  o = walker("run --config " + type);
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("reflexes.knee"), std::string::npos) << o.output;
+}
+
+TEST(Cli, MissingGaitFileIsAFailedRun) {
+  const Outcome o = walker("run --gait /nonexistent/gait.json --duration_s 0.1");
+  EXPECT_NE(o.code, 0);
+  EXPECT_NE(o.output.find("/nonexistent/gait.json"), std::string::npos);
+}
+
+TEST(Cli, StandAndShortRunSucceed) {
+  Outcome o = walker("stand --seconds 0.5 --json");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("\"sum_force_N\""), std::string::npos);
+  o = walker("run --duration_s 0.5 --json");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("\"walk_time_s\""), std::string::npos);
+}
