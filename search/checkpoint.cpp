@@ -1,0 +1,180 @@
+#include "search/checkpoint.hpp"
+
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace walker {
+namespace {
+
+constexpr const char* kMagic = "walker-search";
+constexpr int kVersion = 1;
+
+std::runtime_error io_error(const std::string& what, const std::string& path) {
+  return std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
+}
+
+// Invalid UTF-8 (e.g. in an exception message) must not make dump() throw.
+std::string dump(const nlohmann::ordered_json& j) {
+  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
+}
+
+std::string header_line(const std::string& hash) {
+  nlohmann::ordered_json h;
+  h["checkpoint"] = kMagic;
+  h["version"] = kVersion;
+  h["spec_hash"] = hash;
+  return dump(h) + "\n";
+}
+
+bool params_match(const nlohmann::json& params, const ParamRow& row) {
+  if (!params.is_object() || params.size() != row.size()) return false;
+  for (const auto& [name, value] : row.values) {
+    auto it = params.find(name);
+    if (it == params.end() || !it->is_number() || it->get<double>() != value) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::string spec_hash(const nlohmann::json& spec) {
+  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64: tiny, stable, good enough to spot a changed spec
+  for (unsigned char c : spec.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) {
+    h ^= c;
+    h *= 1099511628211ull;
+  }
+  char buf[17];
+  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
+  return buf;
+}
+
+std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params, const Evaluation& result) {
+  nlohmann::ordered_json line;
+  line["row_index"] = row_index;
+  line["params"] = params.to_json();
+  // json and ordered_json are distinct types; a text round trip converts exactly.
+  line["result"] = nlohmann::ordered_json::parse(
+      to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  return dump(line) + "\n";
+}
+
+CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
+                                   const std::vector<ParamRow>* rows) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io_error("cannot open checkpoint", path);
+  std::ostringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+
+  CheckpointContents out;
+  std::size_t pos = 0, line_no = 0;
+  bool have_header = false;
+  while (pos < text.size()) {
+    const std::size_t nl = text.find('\n', pos);
+    if (nl == std::string::npos) {
+      // Only the final line can lack its newline: the run died while writing it.
+      out.warnings.push_back("checkpoint '" + path + "': ignoring truncated last line (" +
+                             std::to_string(text.size() - pos) + " bytes); that row will be redone");
+      break;
+    }
+    const std::string line = text.substr(pos, nl - pos);
+    ++line_no;
+    pos = nl + 1;
+    out.valid_bytes = pos;
+    if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
+    const std::string where = "checkpoint '" + path + "' line " + std::to_string(line_no) + ": ";
+
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(line);
+    } catch (const nlohmann::json::exception& e) {
+      throw std::runtime_error(where + "corrupt (" + e.what() + ")");
+    }
+    if (!have_header) {
+      if (!j.is_object() || j.value("checkpoint", std::string()) != kMagic)
+        throw std::runtime_error(where + "not a walker-search checkpoint header");
+      if (j.value("version", 0) != kVersion)
+        throw std::runtime_error(where + "unsupported checkpoint version " +
+                                 j.value("version", nlohmann::json()).dump());
+      const std::string hash = j.value("spec_hash", std::string());
+      if (hash != expected_hash)
+        throw std::runtime_error("checkpoint '" + path + "' belongs to a different spec (its spec hash is " + hash +
+                                 ", this run's is " + expected_hash +
+                                 "); use another checkpoint path, or delete the file to start over");
+      have_header = true;
+      continue;
+    }
+    std::size_t index;
+    Evaluation e;
+    try {
+      index = j.at("row_index").get<std::size_t>();
+      e = evaluation_from_json(j.at("result"));
+      if (rows) {
+        if (index >= rows->size())
+          throw std::runtime_error("row_index " + std::to_string(index) + " is beyond this run's " +
+                                   std::to_string(rows->size()) + " rows");
+        if (!params_match(j.at("params"), (*rows)[index]))
+          throw std::runtime_error("params of row " + std::to_string(index) + " differ from this run's row " +
+                                   std::to_string(index) + ": " + j.at("params").dump());
+      }
+    } catch (const nlohmann::json::exception& ex) {
+      throw std::runtime_error(where + "bad record (" + ex.what() + ")");
+    } catch (const std::runtime_error& ex) {
+      throw std::runtime_error(where + ex.what());
+    }
+    if (!out.finished.emplace(index, std::move(e)).second)
+      out.warnings.push_back(where + "row " + std::to_string(index) + " appears again; keeping the first record");
+  }
+  // A file that holds no complete header yet is treated as empty (valid_bytes 0).
+  if (!have_header) out.valid_bytes = 0;
+  return out;
+}
+
+std::unique_ptr<CheckpointWriter> CheckpointWriter::create(const std::string& path, const std::string& spec_hash) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
+  if (fd < 0) throw io_error("cannot create checkpoint", path);
+  std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(path, fd));
+  w->write_line(header_line(spec_hash));
+  return w;
+}
+
+std::unique_ptr<CheckpointWriter> CheckpointWriter::resume(const std::string& path, const std::string& spec_hash,
+                                                           std::uint64_t valid_bytes) {
+  const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
+  if (fd < 0) throw io_error("cannot open checkpoint", path);
+  std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(path, fd));
+  if (::ftruncate(fd, static_cast<off_t>(valid_bytes)) != 0) throw io_error("cannot truncate checkpoint", path);
+  if (valid_bytes == 0) w->write_line(header_line(spec_hash));
+  return w;
+}
+
+CheckpointWriter::~CheckpointWriter() { ::close(fd_); }
+
+void CheckpointWriter::append(std::size_t row_index, const ParamRow& params, const Evaluation& result) {
+  const std::string line = checkpoint_record_line(row_index, params, result);
+  std::lock_guard<std::mutex> lock(mutex_);
+  write_line(line);
+}
+
+void CheckpointWriter::write_line(const std::string& line) {
+  // One write() for the whole line; the loop only matters on a short write
+  // (disk nearly full), which the loader then sees as a truncated line.
+  std::size_t off = 0;
+  while (off < line.size()) {
+    const ssize_t n = ::write(fd_, line.data() + off, line.size() - off);
+    if (n < 0) {
+      if (errno == EINTR) continue;
+      throw io_error("cannot write checkpoint", path_);
+    }
+    off += static_cast<std::size_t>(n);
+  }
+}
+
+}  // namespace walker

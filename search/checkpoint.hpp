@@ -1,0 +1,78 @@
+#pragma once
+// A JSON Lines checkpoint, so a killed sweep can resume without redoing rows.
+//
+//   {"checkpoint":"walker-search","version":1,"spec_hash":"9f3c..."}      <- header
+//   {"row_index":0,"params":{"B_ankle":0.5},"result":{"detail":..,"score":..,"status":"ok"}}
+//   ...one line per finished row, in completion order
+//
+// Each line is written with a single write() and no user-space buffering, so a
+// killed process leaves at most a truncated final line; the loader ignores that
+// line with a warning and the row is redone. (write() reaches the kernel, which
+// survives a kill -9; a power cut may still lose the last lines - also harmless,
+// they are redone.) "result" is to_json(Evaluation) (evaluator.hpp): a
+// non-finite score is null plus "score_status".
+// Doubles round-trip exactly (shortest round-trip formatting), so resumed
+// results are bit-identical to the original ones.
+// One process per checkpoint file: nothing locks the file against a second writer.
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "search/evaluator.hpp"
+
+namespace walker {
+
+// 16 hex digits (FNV-1a 64) of spec.dump(). nlohmann::json sorts object keys, so
+// equal specs give equal hashes whatever order their keys were set in.
+std::string spec_hash(const nlohmann::json& spec);
+
+struct CheckpointContents {
+  std::map<std::size_t, Evaluation> finished;  // by row index
+  std::vector<std::string> warnings;           // e.g. the truncated last line
+  std::uint64_t valid_bytes = 0;               // length of the complete lines; appends go after it
+};
+
+// Reads `path`. Throws std::runtime_error when
+//  - the header's spec hash differs from `expected_hash` (a different spec), or
+//  - a complete line is not a valid record (corruption, not a kill), or
+//  - `rows` is given and a record's params differ from rows[row_index].
+// A file without any complete line (e.g. killed while writing the header) loads
+// as empty. If a row index appears twice, the first record wins (with a warning).
+CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
+                                   const std::vector<ParamRow>* rows = nullptr);
+
+class CheckpointWriter {
+ public:
+  // A new checkpoint at `path` (replacing any file there), header written.
+  static std::unique_ptr<CheckpointWriter> create(const std::string& path, const std::string& spec_hash);
+  // Continue the checkpoint at `path`: cut it to `valid_bytes` (from
+  // load_checkpoint; drops a truncated final line so the next record starts on a
+  // fresh line) and append after it. Writes the header if valid_bytes == 0.
+  static std::unique_ptr<CheckpointWriter> resume(const std::string& path, const std::string& spec_hash,
+                                                  std::uint64_t valid_bytes);
+  ~CheckpointWriter();
+  CheckpointWriter(const CheckpointWriter&) = delete;
+  CheckpointWriter& operator=(const CheckpointWriter&) = delete;
+
+  // Appends one record line. Thread-safe. Throws std::runtime_error on I/O errors.
+  void append(std::size_t row_index, const ParamRow& params, const Evaluation& result);
+
+ private:
+  CheckpointWriter(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
+  void write_line(const std::string& line);  // line includes the '\n'
+
+  std::string path_;
+  int fd_;
+  std::mutex mutex_;
+};
+
+// One record line, '\n' included (what append() writes); exposed for tests and tools.
+std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params, const Evaluation& result);
+
+}  // namespace walker

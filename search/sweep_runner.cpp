@@ -1,0 +1,86 @@
+#include "search/sweep_runner.hpp"
+
+#include <sys/stat.h>
+
+#include <chrono>
+#include <memory>
+#include <stdexcept>
+
+#include "search/checkpoint.hpp"
+
+namespace walker {
+namespace {
+
+// Size of the file, or -1 when it does not exist.
+long long file_size(const std::string& path) {
+  struct stat st {};
+  if (::stat(path.c_str(), &st) != 0) return -1;
+  return static_cast<long long>(st.st_size);
+}
+
+}  // namespace
+
+std::string run_spec_hash(const nlohmann::json& spec, const std::vector<ParamRow>& rows) {
+  nlohmann::json rows_json = nlohmann::json::array();
+  for (const ParamRow& r : rows) {
+    nlohmann::json pairs = nlohmann::json::array();  // array keeps the row's order in the hash
+    for (const auto& [name, value] : r.values) pairs.push_back({name, value});
+    rows_json.push_back(std::move(pairs));
+  }
+  return spec_hash({{"spec", spec}, {"rows", rows_json}});
+}
+
+RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, const RunOptions& options) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string& path = options.checkpoint_path;
+  if (options.resume && path.empty()) throw std::invalid_argument("resume needs a checkpoint path");
+
+  RunResult out;
+  out.results.resize(rows.size());
+  std::vector<bool> have(rows.size(), false);
+  std::unique_ptr<CheckpointWriter> writer;
+
+  if (!path.empty()) {
+    const std::string hash = run_spec_hash(options.spec, rows);
+    const long long size = file_size(path);
+    if (options.resume && size >= 0) {
+      CheckpointContents loaded = load_checkpoint(path, hash, &rows);
+      out.warnings = std::move(loaded.warnings);
+      for (auto& [index, e] : loaded.finished) {
+        if (options.redo_errors && is_error(e)) continue;
+        out.results[index] = std::move(e);
+        have[index] = true;
+        ++out.resumed;
+      }
+      writer = CheckpointWriter::resume(path, hash, loaded.valid_bytes);
+    } else {
+      if (size > 0 && !options.overwrite)
+        throw std::runtime_error("checkpoint '" + path +
+                                 "' already exists; resume it, allow overwriting, or choose another path");
+      writer = CheckpointWriter::create(path, hash);
+    }
+  }
+
+  std::vector<std::size_t> pending;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (!have[i]) pending.push_back(i);
+
+  ParallelOptions popt;
+  popt.threads = options.threads;
+  if (writer || options.progress) {
+    const std::size_t resumed = out.resumed;
+    popt.on_result = [&](std::size_t index, const Evaluation& e, std::size_t done, std::size_t) {
+      // Serialised by parallel_evaluate. Checkpoint first: a progress callback
+      // that throws must not lose a finished row.
+      if (writer) writer->append(index, rows[index], e);
+      if (options.progress) options.progress(index, e, resumed + done, rows.size());
+    };
+  }
+  std::vector<Evaluation> fresh = parallel_evaluate(rows, pending, fn, popt);
+  for (std::size_t k = 0; k < pending.size(); ++k) out.results[pending[k]] = std::move(fresh[k]);
+  out.evaluated = pending.size();
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+}  // namespace walker

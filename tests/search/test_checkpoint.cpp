@@ -1,0 +1,205 @@
+#include "search/checkpoint.hpp"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+#include "search/sweep_runner.hpp"
+
+namespace walker {
+namespace {
+
+std::string temp_path(const std::string& name) {
+  return ::testing::TempDir() + "walker_ckpt_" + std::to_string(::getpid()) + "_" + name + ".jsonl";
+}
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write_file(const std::string& path, const std::string& text) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out << text;
+}
+
+std::vector<ParamRow> make_rows(std::size_t n) {
+  std::vector<ParamRow> rows(n);
+  for (std::size_t i = 0; i < n; ++i)
+    rows[i].values = {{"B_ankle", 0.1 * i + 1.0 / 3.0}, {"B_knee", std::exp(-0.3 * i)}};
+  return rows;
+}
+
+// Pure, with awkward doubles and non-finite scores to exercise the round trip.
+struct CountingFn {
+  std::atomic<int>* calls;
+  Evaluation operator()(const ParamRow& row, std::size_t i) const {
+    ++*calls;
+    Evaluation e;
+    e.score = std::sin(row.at("B_ankle")) * row.at("B_knee");
+    if (i == 4) e.score = std::nan("");
+    if (i == 5) e.score = -HUGE_VAL;
+    if (i == 6) throw std::runtime_error("bad gains");
+    e.detail = {{"walk_time_s", row.at("B_knee") / 3.0}, {"steps", static_cast<int>(i)}};
+    return e;
+  }
+};
+
+bool same(const Evaluation& a, const Evaluation& b) {
+  const bool scores =
+      std::memcmp(&a.score, &b.score, sizeof a.score) == 0 || (std::isnan(a.score) && std::isnan(b.score));
+  return scores && a.status == b.status && a.detail == b.detail;
+}
+
+RunOptions opts(const std::string& path, bool resume) {
+  RunOptions o;
+  o.threads = 2;
+  o.checkpoint_path = path;
+  o.resume = resume;
+  o.spec = {{"experiment", "test"}, {"duration_s", 10}};
+  return o;
+}
+
+TEST(Checkpoint, ResumeOfACompleteRunRedoesNothing) {
+  const std::string path = temp_path("complete");
+  std::remove(path.c_str());
+  const auto rows = make_rows(16);
+  std::atomic<int> calls{0};
+  const RunResult first = run_rows(rows, CountingFn{&calls}, opts(path, false));
+  EXPECT_EQ(calls.load(), 16);
+  EXPECT_EQ(first.evaluated, 16u);
+
+  calls = 0;
+  const RunResult again = run_rows(rows, CountingFn{&calls}, opts(path, true));
+  EXPECT_EQ(calls.load(), 0);
+  EXPECT_EQ(again.resumed, 16u);
+  EXPECT_EQ(again.evaluated, 0u);
+  ASSERT_EQ(again.results.size(), 16u);
+  for (std::size_t i = 0; i < 16; ++i) EXPECT_TRUE(same(first.results[i], again.results[i])) << i;
+  EXPECT_TRUE(std::isnan(again.results[4].score));
+  EXPECT_EQ(again.results[5].score, -HUGE_VAL);
+  EXPECT_EQ(again.results[6].status, "error: bad gains");
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, KilledRunResumesOnlyMissingRowsAndIgnoresTruncatedLine) {
+  const std::string path = temp_path("killed");
+  std::remove(path.c_str());
+  const auto rows = make_rows(20);
+  std::atomic<int> calls{0};
+  const RunResult full = run_rows(rows, CountingFn{&calls}, opts(path, false));
+
+  // Simulate a kill: header + 7 complete records + half of the 8th.
+  const std::string text = read_file(path);
+  std::size_t cut = 0;
+  for (int line = 0; line < 8; ++line) cut = text.find('\n', cut) + 1;
+  const std::size_t next_end = text.find('\n', cut);
+  write_file(path, text.substr(0, cut + (next_end - cut) / 2));
+
+  calls = 0;
+  const RunResult resumed = run_rows(rows, CountingFn{&calls}, opts(path, true));
+  EXPECT_EQ(calls.load(), 20 - 7);
+  EXPECT_EQ(resumed.resumed, 7u);
+  ASSERT_EQ(resumed.warnings.size(), 1u);
+  EXPECT_NE(resumed.warnings[0].find("truncated"), std::string::npos);
+  for (std::size_t i = 0; i < 20; ++i) EXPECT_TRUE(same(full.results[i], resumed.results[i])) << i;
+
+  // The half line was cut off before appending: the file is clean again.
+  const CheckpointContents c = load_checkpoint(path, run_spec_hash(opts(path, true).spec, rows), &rows);
+  EXPECT_EQ(c.finished.size(), 20u);
+  EXPECT_TRUE(c.warnings.empty());
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, SpecMismatchIsAClearError) {
+  const std::string path = temp_path("mismatch");
+  std::remove(path.c_str());
+  const auto rows = make_rows(4);
+  std::atomic<int> calls{0};
+  run_rows(rows, CountingFn{&calls}, opts(path, false));
+
+  RunOptions other = opts(path, true);
+  other.spec["duration_s"] = 20;
+  try {
+    run_rows(rows, CountingFn{&calls}, other);
+    FAIL() << "resuming another spec's checkpoint must fail";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("different spec"), std::string::npos) << e.what();
+  }
+  // Different rows are a different spec too.
+  EXPECT_THROW(run_rows(make_rows(5), CountingFn{&calls}, opts(path, true)), std::runtime_error);
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, ExistingFileIsNotOverwrittenByAccident) {
+  const std::string path = temp_path("exists");
+  std::remove(path.c_str());
+  const auto rows = make_rows(3);
+  std::atomic<int> calls{0};
+  run_rows(rows, CountingFn{&calls}, opts(path, false));
+  EXPECT_THROW(run_rows(rows, CountingFn{&calls}, opts(path, false)), std::runtime_error);
+  RunOptions o = opts(path, false);
+  o.overwrite = true;
+  calls = 0;
+  run_rows(rows, CountingFn{&calls}, o);
+  EXPECT_EQ(calls.load(), 3);
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, ResumeWithoutFileStartsFreshAndRedoErrorsRetries) {
+  const std::string path = temp_path("fresh");
+  std::remove(path.c_str());
+  const auto rows = make_rows(8);
+  std::atomic<int> calls{0};
+  run_rows(rows, CountingFn{&calls}, opts(path, true));
+  EXPECT_EQ(calls.load(), 8);
+
+  RunOptions o = opts(path, true);
+  o.redo_errors = true;
+  calls = 0;
+  const RunResult r = run_rows(rows, CountingFn{&calls}, o);
+  EXPECT_EQ(calls.load(), 1);  // only row 6, which threw
+  EXPECT_EQ(r.results[6].status, "error: bad gains");
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, CorruptMiddleLineIsAnError) {
+  const std::string path = temp_path("corrupt");
+  const std::string hash = "0123456789abcdef";
+  {
+    auto w = CheckpointWriter::create(path, hash);
+    ParamRow r;
+    r.values = {{"a", 1.0}};
+    w->append(0, r, Evaluation{});
+    w->append(1, r, Evaluation{});
+  }
+  std::string text = read_file(path);
+  const std::size_t second = text.find('\n') + 1;
+  text[second] = '#';  // a complete line that is not JSON
+  write_file(path, text);
+  EXPECT_THROW(load_checkpoint(path, hash), std::runtime_error);
+  std::remove(path.c_str());
+}
+
+TEST(Checkpoint, RecordLineIsOneLineWithRowIndexFirst) {
+  ParamRow r;
+  r.values = {{"B_knee", 0.5}, {"B_ankle", 0.1}};
+  Evaluation e;
+  e.score = 1.5;
+  e.status = "error: bad \xff byte";  // invalid UTF-8 must not throw
+  const std::string line = checkpoint_record_line(3, r, e);
+  EXPECT_EQ(line.find('\n'), line.size() - 1);
+  EXPECT_EQ(line.rfind("{\"row_index\":3,\"params\":{\"B_knee\":0.5,\"B_ankle\":0.1}", 0), 0u) << line;
+}
+
+}  // namespace
+}  // namespace walker
