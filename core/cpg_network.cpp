@@ -76,9 +76,13 @@ void CpgNetwork::set_hip2_radius_input(double g_right, double g_left) {
   g_[index(Dof::l_hip2)] = g_left;
 }
 
-double CpgNetwork::ramp_factor() const {
-  if (!(settings_.ramp_s > 0.0) || t_s_ >= settings_.ramp_s) return 1.0;
-  const double u = t_s_ / settings_.ramp_s;
+double CpgNetwork::ramp_factor() const { return ramp_factor(0.0); }
+
+double CpgNetwork::ramp_factor(double delay_s) const {
+  const double t = t_s_ - delay_s;
+  if (t <= 0.0) return settings_.ramp_s > 0.0 || delay_s > 0.0 ? 0.0 : 1.0;
+  if (!(settings_.ramp_s > 0.0) || t >= settings_.ramp_s) return 1.0;
+  const double u = t / settings_.ramp_s;
   return u * u * (3.0 - 2.0 * u);
 }
 
@@ -130,8 +134,13 @@ const DofArray& CpgNetwork::step(double dt_s) {
 }
 
 void CpgNetwork::update_targets() {
-  const double s = ramp_factor();
+  const double s_lateral = ramp_factor();
+  const double s_sagittal = ramp_factor(settings_.sagittal_delay_s);
   for (int k = 0; k < kDofCount; ++k) {
+    const Dof d = static_cast<Dof>(k);
+    const bool sagittal = d == Dof::l_hip1 || d == Dof::r_hip1 || d == Dof::l_knee || d == Dof::r_knee ||
+                          d == Dof::l_ankle1 || d == Dof::r_ankle1;
+    const double s = sagittal ? s_sagittal : s_lateral;
     const DofState& st = dof_[k];
     const DofConst& c = const_[k];
     double osc = 0.0;

@@ -55,6 +55,10 @@ struct CpgSettings {
   double tau = 2.0;              // coupling strength (1/s), Righetti's tau
   double gamma = 8.0;            // radial convergence (1/s), eq. 4
   double ramp_s = 2.0;           // start-from-rest amplitude ramp; 0 = none
+  // Staged start, as the Fujitsu walk itself starts (sway first, then steps): the
+  // sagittal DOFs (hip1, knee, ankle1) begin their ramp this much later than the
+  // lateral ones (hip2, ankle2).
+  double sagittal_delay_s = 0.0;
   double start_phase_rad = 0.0;  // clock phase at t = 0 (0 = right hip roll rising through mid)
   double min_radius = 1e-3;      // floor so a collapsed cycle can regrow
 };
@@ -80,7 +84,8 @@ class CpgNetwork {
   double phase_rad(Dof d) const { return dof_[index(d)].theta[0]; }       // fundamental, [0, 2 pi)
   double left_hip1_phase_rad() const { return phase_rad(Dof::l_hip1); }  // for turning (thesis 4.2)
   double radius(Dof d) const { return dof_[index(d)].r[0]; }
-  double ramp_factor() const;  // s(t)
+  double ramp_factor() const;                 // s(t) of the lateral DOFs
+  double ramp_factor(double delay_s) const;   // s(t - delay)
   double frequency_multiplier() const { return freq_mult_; }
   double amplitude_multiplier() const { return amp_mult_; }
   const LearnedGait& gait() const { return *gait_; }

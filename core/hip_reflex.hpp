@@ -5,16 +5,17 @@
 // tilt_roll_rad, + = top leans to the right, -y). G is the input added to the radius of the hip2
 // limit cycle, eq. 23-24: x' = ((1 + G/rho) - rho^2) x - omega y, y' = ((1 + G/rho) - rho^2) y +
 // omega x, whose radius settles near 1 + G/2 for small G. The CPG applies the one G to the hip2
-// oscillator(s) of both legs (the legs' hip rolls move together in a lateral sway); this unit only
-// computes G. Its sign is the sign of the roll: leaning right enlarges the hip2 cycle, leaning left
-// shrinks it (the thesis gives nothing more).
+// oscillator(s) of both legs; this unit only computes G.
 //
-// Ankle2 companion ("tilts the corresponding ankle2 joint in the opposite direction", gain B2):
-// beta_ankle2 = -k_ankle x alpha on BOTH ankle2 joints. With the waist pitch-only, a foot's roll
-// w.r.t. the ground is ~ torso roll + hip2 + ankle2 (all about +x), so -alpha counter-rotates the
-// soles against the measured tilt: negative feedback on the sole-to-ground angle, stance and swing
-// foot alike (the swing foot then lands flatter).
+// Ankle2 companion ("tilts the corresponding ankle2 joint in the opposite direction", gain B2),
+// on BOTH ankle2 joints.
 //
+// Signs. The thesis fixes only that the two act in opposite senses. We take the sense in which
+// the ankle correction restores the torso: beta_ankle2 = +k_ankle x alpha (leaning right, the sole
+// normal of the planted foot is turned to +y, which through the ground pushes the body back to
+// the left; HOAP2_MODEL.md §3: ankle roll + = sole normal to +y), and so G = -k_G x alpha
+// (leaning right shrinks the hip2 cycle). A scan at speed 1.1 with the reversed ankle sense
+// made every fall come sooner (2.3-3.4 s against 4.8 s without the reflex); see results/.
 // Gains in SI: k_G = kScaleHipG x B1 (1/rad), k_ankle = kScaleHipAnkle x B2 (rad/rad).
 
 namespace walker {

@@ -17,11 +17,21 @@
 
 namespace walker {
 
+inline CpgSettings staged_start() {
+  CpgSettings c;
+  c.ramp_s = 2.5;
+  c.sagittal_delay_s = 2.5;
+  return c;
+}
+
 struct TrialOptions {
   PhysicsSettings physics;
   double control_dt_s = 0.01;   // controller rate (the walk file's 100 Hz)
   double settle_s = 0.5;        // hold the start pose before the CPG starts
-  CpgSettings cpg;              // ramp_s: the start from rest
+  // Start from rest, staged as the Fujitsu file itself starts (it sways for about a
+  // stride before its steps grow, and is steady from t = 5.0 s): the lateral DOFs ramp
+  // up over one stride (2.5 s), the sagittal ones over the next.
+  CpgSettings cpg = staged_start();
   ReflexScales scales;          // thesis gain units -> SI (core/reflex_scales.hpp)
   FallCriteria fall;
   bool record = false;

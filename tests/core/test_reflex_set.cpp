@@ -184,10 +184,10 @@ TEST(ReflexSet, AppliesScalesToThesisGains) {
   g.torso_on = true;
   ReflexSet set(g);
   const ReflexOutput o = set.step(f, s, 0.0, kDt);
-  EXPECT_NEAR(o.beta_rad[index(Dof::l_ankle2)], -kScaleAnkleEq17 * 0.5 * 20.0 - kScaleHipAnkle * 100.0 * 0.05,
+  EXPECT_NEAR(o.beta_rad[index(Dof::l_ankle2)], -kScaleAnkleEq17 * 0.5 * 20.0 + kScaleHipAnkle * 100.0 * 0.05,
               1e-15);
-  EXPECT_NEAR(o.beta_rad[index(Dof::r_ankle2)], -kScaleHipAnkle * 100.0 * 0.05, 1e-15);
-  EXPECT_NEAR(o.hip2_radius_input_G, kScaleHipG * 2040.0 * 0.05, 1e-15);
+  EXPECT_NEAR(o.beta_rad[index(Dof::r_ankle2)], kScaleHipAnkle * 100.0 * 0.05, 1e-15);
+  EXPECT_NEAR(o.hip2_radius_input_G, -kScaleHipG * 2040.0 * 0.05, 1e-15);
   EXPECT_NEAR(o.beta_rad[index(Dof::torso)], kScaleTorsoTilt * 800.0 * 0.04, 1e-15);
 
   // A study can override one scale; only that reflex changes.
