@@ -272,6 +272,19 @@ std::vector<double> ConfigReader::numbers(const std::string& key, const std::vec
   return out;
 }
 
+std::vector<std::string> ConfigReader::strings(const std::string& key, const std::vector<std::string>& default_value) {
+  const json* v = take(key);
+  if (!v) return default_value;
+  if (!v->is_array()) fail(key, "expected an array of strings, got " + describe(*v));
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < v->size(); ++i) {
+    if (!(*v)[i].is_string())
+      throw ConfigError(file_, index_path(path_of(key), i), "expected a string, got " + describe((*v)[i]));
+    out.push_back((*v)[i].get<std::string>());
+  }
+  return out;
+}
+
 ConfigReader ConfigReader::child(const std::string& key) {
   const json* v = take(key);
   const std::string path = path_of(key);

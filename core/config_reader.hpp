@@ -69,6 +69,8 @@ class ConfigReader {
   std::vector<double> numbers(const std::string& key, const std::vector<double>& default_value,
                               double min_value, double max_value);
 
+  // An array of strings.
+  std::vector<std::string> strings(const std::string& key, const std::vector<std::string>& default_value = {});
   // A nested object. When absent, a reader of an empty object, so its defaults apply.
   ConfigReader child(const std::string& key);
   // An array of objects (empty when absent); element i has path "key[i]".

@@ -6,6 +6,8 @@
 #include <iostream>
 
 #include "core/walk_csv.hpp"
+#include "experiments/trial_options.hpp"
+#include "experiments/trial_setup.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
 #include "search/result_table.hpp"
@@ -27,6 +29,7 @@ int cmd_physics_study(const Args& argv) {
     return 0;
   const bool quick = args.flag("quick");
   const Trajectory walk = trajectory_from_csv(WalkCsv::read(args.text("csv")));
+  const auto gait = load_gait(default_gait_path());
   struct Setting {
     Stepper stepper;
     int iterations;
@@ -69,6 +72,26 @@ int cmd_physics_study(const Args& argv) {
                          {"real_time_factor", r.steps * p.dt_s / wall}});
     }
     row["replay"] = replays;
+    // Closed-loop trials (CPG, and CPG + hip, ankle and knee reflexes) must agree too.
+    nlohmann::ordered_json trials = nlohmann::ordered_json::array();
+    for (const auto& [speed, reflexes] : std::vector<std::pair<double, bool>>{{1.0, false}, {1.1, false}, {1.1, true}}) {
+      TrialSetup ts;
+      ts.condition.speed = speed;
+      ts.condition.duration_s = quick ? 3.0 : 60.0;
+      if (reflexes) ts.gains.hip_on = ts.gains.ankle_on = ts.gains.knee_on = true;
+      TrialOptions to = default_trial_options();
+      to.physics = p;
+      const auto t2 = std::chrono::steady_clock::now();
+      const TrialResult tr = run_trial(hoap2_model(), gait, ts.condition, ts.gains, to);
+      const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
+      trials.push_back({{"speed", speed}, {"reflexes", reflexes ? "hip+ankle+knee" : "none"}, {"status", to_string(tr.status)},
+                        {"walk_time_s", tr.walk_time_s}, {"distance_m", tr.distance_m},
+                        {"real_time_factor", tr.physics_steps * p.dt_s / wall}});
+      std::fprintf(stderr, "   trial x%.1f %-15s %s %.2f s, %.3f m, %.0fx real time\n", speed,
+                   reflexes ? "hip+ankle+knee" : "none", to_string(tr.status), tr.walk_time_s, tr.distance_m,
+                   tr.physics_steps * p.dt_s / wall);
+    }
+    row["trials"] = trials;
     std::fprintf(stderr, "%-10s it=%3d dt=%.5f stand sum/mg=%.4f", to_string(s.stepper).c_str(), s.iterations,
                  s.dt_s, st.sum_force_N / st.weight_N);
     for (const auto& r : replays)

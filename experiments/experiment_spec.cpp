@@ -33,15 +33,7 @@ ExperimentSpec read_experiment_spec(const std::string& path) {
          : kind == "best_frequency" ? SpecKind::best_frequency
                                     : SpecKind::scaling_law;
   s.about = cfg.string("about", "");
-  if (cfg.has("assumptions")) {
-    const auto& a = cfg.node().at("assumptions");
-    if (!a.is_array()) cfg.fail("assumptions", "expected an array of strings");
-    for (size_t i = 0; i < a.size(); ++i) {
-      if (!a[i].is_string()) cfg.fail("assumptions", "element " + std::to_string(i) + " is not a string");
-      s.assumptions.push_back(a[i].get<std::string>());
-    }
-    cfg.string("assumptions", "");  // mark as read
-  }
+  s.assumptions = cfg.strings("assumptions");
   ConfigReader base = cfg.child("base");
   s.base = read_trial_setup(base);
   s.measure = cfg.string("measure", "walk_time_s", kMeasures);
@@ -56,10 +48,7 @@ ExperimentSpec read_experiment_spec(const std::string& path) {
     r.label = row.string("label", "");
     for (const auto& [key, value] : row.node().items()) {
       if (key == "label" || key == "variants" || key == "pose" || key == "seconds") continue;
-      if (!is_value_name(key)) {
-        row.number(key, 0, 0, 0);  // mark read; then report
-        row.fail(key, "unknown parameter");
-      }
+      if (!is_value_name(key)) row.fail(key, "unknown parameter");
       double lo = -1e9, hi = 1e9;
       for (const auto& p : condition_param_specs())
         if (p.name == key) lo = p.min_value, hi = p.max_value;
@@ -87,10 +76,7 @@ ExperimentSpec read_experiment_spec(const std::string& path) {
       int d = -1;
       for (int k = 0; k < kDofCount; ++k)
         if (kDofThesisNames[k] == key) d = k;
-      if (d < 0) {
-        pose.number(key, 0, -1e9, 1e9);
-        pose.fail(key, "unknown DOF (use the thesis names, e.g. l_hip2)");
-      }
+      if (d < 0) pose.fail(key, "unknown DOF (use the thesis names, e.g. l_hip2)");
       r.pose_rad[d] = pose.number(key, 0.0, -3.2, 3.2);
       r.pose_set[d] = true;
     }

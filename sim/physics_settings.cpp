@@ -38,7 +38,7 @@ nlohmann::json to_json(const PhysicsSettings& p) {
 
 const ParamSpecList& physics_param_specs() {
   static const ParamSpecList specs = {
-      {"dt_s", "s", 0.002, 1e-5, 0.05, "physics step"},
+      {"dt_s", "s", 0.005, 1e-5, 0.05, "physics step"},
       {"quick_step_iterations", "1", 20, 1, 1000, "dWorldQuickStep iterations"},
       {"contact_stiffness_N_m", "N/m", 2.0e4, 1.0, 1e9, "ground contact spring, per contact point"},
       {"contact_damping_Ns_m", "N s/m", 500.0, 0.0, 1e7, "ground contact damper, per contact point"},

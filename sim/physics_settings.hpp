@@ -10,7 +10,7 @@ namespace walker {
 enum class Stepper { world_step, quick_step };
 
 struct PhysicsSettings {
-  double dt_s = 0.002;
+  double dt_s = 0.005;  // chosen by the dt study: sim/README.md
   Stepper stepper = Stepper::world_step;  // dWorldStep: no global RNG (see ode_runtime.hpp)
   int quick_step_iterations = 20;
   // The spring-damper that Webots' softERP 0.5 / softCFM 0.001 make at its 25 ms step

@@ -1,0 +1,29 @@
+#pragma once
+// results/REPORT.md: every table side by side with the thesis, agreement summaries,
+// the thesis's qualitative findings checked against our rows, and figures.
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace walker {
+
+struct Finding {
+  std::string claim;      // the thesis's words, paraphrased, with its section
+  std::string verdict;    // "holds", "does not hold", "not run"
+  std::string evidence;   // our numbers
+};
+
+using TablesById = std::map<std::string, nlohmann::ordered_json>;
+
+std::vector<Finding> check_findings(const TablesById& tables);
+
+// Writes the SVG figures into figures_dir; returns their file names (relative).
+std::vector<std::string> write_report_figures(const TablesById& tables, const std::string& figures_dir);
+
+std::string render_report(const TablesById& tables, const std::vector<std::string>& table_order,
+                          const nlohmann::ordered_json& run_info, const std::vector<Finding>& findings,
+                          const std::vector<std::string>& figures);
+
+}  // namespace walker

@@ -1,0 +1,275 @@
+#include "experiments/table_runner.hpp"
+
+#include <cmath>
+#include <limits>
+
+#include "experiments/progress.hpp"
+#include "search/result_table.hpp"
+#include "search/scaling_fit.hpp"
+#include "search/sweep_runner.hpp"
+#include "search/trial_json.hpp"
+#include "sim/stand.hpp"
+
+namespace walker {
+
+void apply_thesis_scaling_law(TrialSetup& s, double x) {
+  s.gains.B_ankle_bis = 0.1 * x * x;
+  s.gains.B_ankle = 0.1 * x * x * x;
+  s.gains.B_knee = std::pow(500.0, 1.0 / (x * x));
+}
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+struct Job {
+  int spec = 0;
+  int row = 0;
+  int grid = -1;  // best_frequency: index into the frequency grid
+  bool stand = false;
+  TrialSetup setup;
+  DofArray pose_rad{};
+  double stand_seconds = 0.0;
+};
+
+nlohmann::json plain(const nlohmann::ordered_json& j) { return nlohmann::json::parse(j.dump()); }
+
+std::vector<double> quick_grid(const std::vector<double>& g) {
+  if (g.size() <= 3) return g;
+  return {g.front(), g[g.size() / 2], g.back()};
+}
+
+Evaluation evaluate(const Job& job, const Hoap2Model& model, const std::shared_ptr<const LearnedGait>& gait,
+                    const TrialOptions& options) {
+  Evaluation e;
+  if (job.stand) {
+    StandOptions so;
+    so.seconds = job.stand_seconds;
+    so.pose_rad = job.pose_rad;
+    const StandResult r = run_stand(model, options.physics, so);
+    nlohmann::ordered_json d;
+    put_number(d, "sum_force_N", r.sum_force_N);
+    for (int k = 0; k < 8; ++k) put_number(d, "S" + std::to_string(k), r.sole_force_N[k]);
+    put_number(d, "weight_N", r.weight_N);
+    put_number(d, "com_z_m", r.com_z_m);
+    e.detail = plain(d);
+    e.score = r.sum_force_N;
+    e.status = r.finite ? "ok" : "diverged";
+    return e;
+  }
+  const TrialResult r = run_trial(model, gait, job.setup.condition, job.setup.gains, options);
+  e.detail = plain(to_json(r));
+  e.score = r.walk_time_s;
+  e.status = to_string(r.status);
+  return e;
+}
+
+// Walk time as the thesis reports it: a number, or "inf" when still walking at the end.
+nlohmann::ordered_json walk_time_cell(const Evaluation& e) {
+  if (e.status == "walking") return "inf";
+  return e.detail.contains("walk_time_s") ? nlohmann::ordered_json(e.detail["walk_time_s"]) : nlohmann::ordered_json(nullptr);
+}
+
+double as_number(const nlohmann::json& v, double inf_value) {
+  if (v.is_number()) return v.get<double>();
+  if (v.is_string() && v.get<std::string>() == "inf") return inf_value;
+  return kNaN;
+}
+
+// The best frequency for one gravity: among the speeds that walk the whole trial, the
+// one with the smallest tilt (roll^2 + pitch^2 RMS); if none does, the longest walk.
+// Documented in REPORT.md.
+std::pair<double, int> best_frequency(const std::vector<double>& grid, const std::vector<const Evaluation*>& evals) {
+  int best = -1;
+  double best_key = -1e300;
+  for (size_t i = 0; i < grid.size(); ++i) {
+    const Evaluation& e = *evals[i];
+    if (is_error(e)) continue;
+    double key;
+    if (e.status == "walking") {
+      const double roll = e.detail.value("tilt_roll_rms_rad", 1.0), pitch = e.detail.value("tilt_pitch_rms_rad", 1.0);
+      key = 1e6 - (roll * roll + pitch * pitch);
+    } else {
+      key = e.score;
+    }
+    if (key > best_key) best_key = key, best = static_cast<int>(i);
+  }
+  return {best >= 0 ? grid[best] : kNaN, best};
+}
+
+}  // namespace
+
+TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohmann::json& thesis_tables,
+                          std::shared_ptr<const LearnedGait> gait, const TableRunOptions& o) {
+  // 1. Flatten every row (and grid point) of every spec into jobs.
+  std::vector<Job> jobs;
+  std::vector<ParamRow> rows;
+  std::vector<std::vector<double>> grids(specs.size());
+  for (size_t si = 0; si < specs.size(); ++si) {
+    const ExperimentSpec& s = specs[si];
+    grids[si] = o.quick ? quick_grid(s.frequency_grid) : s.frequency_grid;
+    for (size_t ri = 0; ri < s.rows.size(); ++ri) {
+      Job job;
+      job.spec = static_cast<int>(si);
+      job.row = static_cast<int>(ri);
+      job.setup = s.rows[ri].setup;
+      if (o.quick) job.setup.condition.duration_s = std::min(job.setup.condition.duration_s, s.quick_duration_s);
+      if (s.kind == SpecKind::scaling_law) apply_thesis_scaling_law(job.setup, job.setup.condition.speed);
+      ParamRow pr;
+      pr.values = {{"spec", static_cast<double>(si)}, {"row", static_cast<double>(ri)}};
+      for (const auto& v : s.rows[ri].values) pr.values.push_back(v);
+      if (s.kind == SpecKind::stand) {
+        job.stand = true;
+        job.pose_rad = walk_crouch_pose();
+        for (int d = 0; d < kDofCount; ++d)
+          if (s.rows[ri].pose_set[d]) job.pose_rad[d] = s.rows[ri].pose_rad[d];
+        job.stand_seconds = o.quick ? std::min(1.0, s.rows[ri].stand_seconds) : s.rows[ri].stand_seconds;
+      }
+      if (s.kind == SpecKind::best_frequency) {
+        for (size_t gi = 0; gi < grids[si].size(); ++gi) {
+          Job g = job;
+          g.grid = static_cast<int>(gi);
+          g.setup.condition.speed = grids[si][gi];
+          ParamRow gp = pr;
+          gp.values.push_back({"speed", grids[si][gi]});
+          jobs.push_back(g);
+          rows.push_back(gp);
+        }
+      } else {
+        jobs.push_back(job);
+        rows.push_back(pr);
+      }
+    }
+  }
+
+  // 2. Evaluate in parallel (deterministic results, checkpointed).
+  nlohmann::json spec_id = nlohmann::json::array();
+  for (const auto& s : specs) spec_id.push_back(s.source);
+  RunOptions ro;
+  ro.threads = o.threads;
+  ro.checkpoint_path = o.checkpoint_path;
+  ro.resume = o.resume;
+  ro.overwrite = true;
+  ro.spec = {{"specs", spec_id}, {"quick", o.quick}, {"physics", plain(nlohmann::ordered_json(to_json(o.trial.physics)))},
+             {"control_dt_s", o.trial.control_dt_s}};
+  std::unique_ptr<Progress> progress;
+  if (o.show_progress) {
+    progress = std::make_unique<Progress>("reproduce", jobs.size());
+    ro.progress = [&](std::size_t, const Evaluation&, std::size_t, std::size_t) { progress->tick(); };
+  }
+  const Hoap2Model& model = hoap2_model();
+  const EvaluateFn fn = [&](const ParamRow&, std::size_t k) { return evaluate(jobs[k], model, gait, o.trial); };
+  const RunResult run = run_rows(rows, fn, ro);
+  if (progress) progress->finish();
+
+  // 3. One table per spec: thesis row beside ours.
+  TableRunOutput out;
+  out.jobs = jobs.size();
+  out.evaluated = run.evaluated;
+  out.resumed = run.resumed;
+  out.wall_time_s = run.wall_time_s;
+  std::vector<std::vector<std::vector<const Evaluation*>>> by_row(specs.size());
+  for (size_t si = 0; si < specs.size(); ++si) by_row[si].resize(specs[si].rows.size());
+  for (size_t k = 0; k < jobs.size(); ++k) by_row[jobs[k].spec][jobs[k].row].push_back(&run.results[k]);
+
+  for (size_t si = 0; si < specs.size(); ++si) {
+    const ExperimentSpec& s = specs[si];
+    const nlohmann::json* thesis = nullptr;
+    for (const auto& t : thesis_tables)
+      if (t.at("id") == s.id) thesis = &t;
+    nlohmann::ordered_json table;
+    table["id"] = s.id;
+    table["section"] = thesis ? thesis->value("section", "") : "";
+    table["kind"] = to_string(s.kind);
+    table["about"] = s.about;
+    table["assumptions"] = s.assumptions;
+    table["measure"] = s.measure;
+    table["thesis_key"] = s.thesis_key;
+    table["quick"] = o.quick;
+    table["base"] = plain(nlohmann::ordered_json(to_json(s.base)));
+    nlohmann::ordered_json out_rows = nlohmann::ordered_json::array();
+    std::vector<double> ours_v, thesis_v;
+    int both_walk_on_known = 0, agree_walk_on = 0;
+    for (size_t ri = 0; ri < s.rows.size(); ++ri) {
+      const SpecRow& row = s.rows[ri];
+      nlohmann::ordered_json r;
+      r["row"] = ri;
+      if (!row.label.empty()) r["label"] = row.label;
+      nlohmann::ordered_json params;
+      for (const auto& [k, v] : row.values) params[k] = v;
+      if (s.kind == SpecKind::scaling_law) {
+        TrialSetup law = row.setup;
+        apply_thesis_scaling_law(law, law.condition.speed);
+        params["B_ankle_bis"] = law.gains.B_ankle_bis;
+        params["B_ankle"] = law.gains.B_ankle;
+        params["B_knee"] = law.gains.B_knee;
+      }
+      r["params"] = params;
+      const nlohmann::json thesis_row = thesis && ri < thesis->at("rows").size() ? thesis->at("rows")[ri] : nlohmann::json();
+      r["thesis"] = thesis_row;
+      nlohmann::json thesis_value = thesis_row.is_object() && thesis_row.contains(s.thesis_key) ? thesis_row[s.thesis_key]
+                                                                                              : nlohmann::json();
+      if (s.kind == SpecKind::scaling_law) thesis_value = "inf";  // the thesis claims the law walks up to x1.4
+      nlohmann::ordered_json ours_value;
+      const double trial_duration =
+          o.quick ? std::min(row.setup.condition.duration_s, s.quick_duration_s) : row.setup.condition.duration_s;
+      if (s.kind == SpecKind::best_frequency) {
+        const auto [best, best_i] = best_frequency(grids[si], by_row[si][ri]);
+        ours_value = best_i >= 0 ? nlohmann::ordered_json(best) : nlohmann::ordered_json(nullptr);
+        nlohmann::ordered_json sweep = nlohmann::ordered_json::array();
+        for (size_t gi = 0; gi < grids[si].size(); ++gi) {
+          const Evaluation& e = *by_row[si][ri][gi];
+          sweep.push_back({{"speed", grids[si][gi]}, {"status", e.status}, {"walk_time", walk_time_cell(e)},
+                           {"tilt_roll_rms_rad", e.detail.value("tilt_roll_rms_rad", kNaN)},
+                           {"tilt_pitch_rms_rad", e.detail.value("tilt_pitch_rms_rad", kNaN)},
+                           {"distance_m", e.detail.value("distance_m", kNaN)}});
+        }
+        r["sweep"] = sweep;
+        r["status"] = best_i >= 0 ? by_row[si][ri][best_i]->status : "none";
+      } else {
+        const Evaluation& e = *by_row[si][ri][0];
+        r["status"] = e.status;
+        r["result"] = e.detail;
+        if (s.measure == "walk_time_s") ours_value = walk_time_cell(e);
+        else if (e.detail.contains(s.measure)) ours_value = e.detail[s.measure];
+      }
+      r["compare"] = {{"thesis", thesis_value}, {"ours", ours_value}};
+      if (s.measure == "walk_time_s" && (thesis_value.is_number() || thesis_value.is_string())) {
+        const bool thesis_on = thesis_value.is_string();
+        const bool ours_on = ours_value.is_string();
+        ++both_walk_on_known;
+        agree_walk_on += thesis_on == ours_on ? 1 : 0;
+        r["compare"]["agree_walks_on"] = thesis_on == ours_on;
+        // Ranks: "inf" as the trial length, which is above every fall.
+        thesis_v.push_back(as_number(thesis_value, 60.0));
+        ours_v.push_back(as_number(nlohmann::json::parse(ours_value.dump()), trial_duration));
+      } else {
+        const double tv = as_number(thesis_value, kNaN);
+        const double ov = as_number(nlohmann::json::parse(ours_value.dump()), kNaN);
+        if (std::isfinite(tv) && std::isfinite(ov)) {
+          thesis_v.push_back(tv);
+          ours_v.push_back(ov);
+          if (tv != 0.0) r["compare"]["ratio"] = ov / tv;
+        }
+      }
+      out_rows.push_back(r);
+    }
+    table["rows"] = out_rows;
+    nlohmann::ordered_json agreement;
+    if (both_walk_on_known > 0) {
+      agreement["walks_on_agreement_share"] = static_cast<double>(agree_walk_on) / both_walk_on_known;
+      agreement["rows_compared"] = both_walk_on_known;
+    }
+    if (thesis_v.size() >= 3) {
+      put_number(agreement, "rank_correlation", spearman(ours_v, thesis_v));
+    } else {
+      agreement["rank_correlation"] = nullptr;
+      agreement["rank_correlation_status"] = "fewer than 3 rows";
+    }
+    table["agreement"] = agreement;
+    out.tables.push_back(table);
+  }
+  return out;
+}
+
+}  // namespace walker

@@ -1,0 +1,93 @@
+// walker reproduce --quick: the smoke version of the main job; threads and resume
+// must not change a single bit of the results.
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
+
+namespace fs = std::filesystem;
+
+namespace {
+
+struct Outcome {
+  int code;
+  std::string output;
+};
+
+Outcome walker(const std::string& args) {
+  FILE* p = popen((std::string(WALKER_BINARY) + " " + args + " 2>&1").c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int status = pclose(p);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+nlohmann::json rows_of(const fs::path& file) {
+  std::ifstream in(file);
+  return nlohmann::json::parse(in).at("rows");
+}
+
+const std::string kTables = "baseline_no_feedback,static_foot_force_sum,reflex_combinations,turning,reduced_gravity";
+
+fs::path fresh_dir(const std::string& name) {
+  const fs::path d = fs::temp_directory_path() / ("walker_reproduce_" + name);
+  fs::remove_all(d);
+  return d;
+}
+
+}  // namespace
+
+TEST(Reproduce, QuickRunWritesTablesAndReport) {
+  const fs::path out = fresh_dir("all");
+  const Outcome o = walker("reproduce --quick --no_figures --out " + out.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(out / "REPORT.md"));
+  EXPECT_FALSE(fs::exists(out / "reproduce.checkpoint.jsonl"));
+  std::ifstream in(out / "baseline_no_feedback.json");
+  const auto table = nlohmann::json::parse(in);
+  EXPECT_TRUE(table.contains("context"));
+  EXPECT_EQ(table.at("rows").size(), 1u);
+  EXPECT_TRUE(table.at("rows")[0].at("compare").contains("thesis"));
+  for (const auto& id : {"slope", "speed_1.3_sagittal", "static_foot_force_sum"}) EXPECT_TRUE(fs::exists(out / (std::string(id) + ".json"))) << id;
+}
+
+TEST(Reproduce, OneAndTwoThreadsGiveIdenticalResults) {
+  const fs::path a = fresh_dir("t1"), b = fresh_dir("t2");
+  ASSERT_EQ(walker("reproduce --quick --no_figures --threads 1 --only " + kTables + " --out " + a.string()).code, 0);
+  ASSERT_EQ(walker("reproduce --quick --no_figures --threads 2 --only " + kTables + " --out " + b.string()).code, 0);
+  for (const auto& entry : fs::directory_iterator(a)) {
+    if (entry.path().extension() != ".json") continue;
+    EXPECT_EQ(rows_of(entry.path()).dump(), rows_of(b / entry.path().filename()).dump()) << entry.path().filename();
+  }
+}
+
+TEST(Reproduce, ResumeRedoesNothing) {
+  const fs::path d = fresh_dir("resume");
+  Outcome first = walker("reproduce --quick --no_figures --keep_checkpoint --only " + kTables + " --out " + d.string());
+  ASSERT_EQ(first.code, 0) << first.output;
+  const std::string before = rows_of(d / "turning.json").dump();
+  const Outcome again = walker("reproduce --quick --no_figures --resume --only " + kTables + " --out " + d.string());
+  ASSERT_EQ(again.code, 0) << again.output;
+  EXPECT_NE(again.output.find("ran 0 trials"), std::string::npos) << again.output;
+  EXPECT_EQ(before, rows_of(d / "turning.json").dump());
+}
+
+TEST(Reproduce, UnknownTableIsAUsageError) {
+  const Outcome o = walker("reproduce --quick --only no_such_table --out " + fresh_dir("bad").string());
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("no_such_table"), std::string::npos);
+}
+
+TEST(Reproduce, PhysicsStudySmoke) {
+  const fs::path d = fresh_dir("study");
+  const Outcome o = walker("physics-study --quick --out " + (d / "study.json").string());
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_TRUE(fs::exists(d / "study.json"));
+}
