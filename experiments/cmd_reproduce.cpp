@@ -31,7 +31,7 @@ std::vector<std::string> split_ids(const std::string& s) {
 
 int cmd_reproduce(const Args& argv) {
   const std::string src = WALKER_SOURCE_DIR;
-  const std::vector<OptionSpec> specs = {
+  const std::vector<OptionSpec> specs = concat({
       OptionSpec::text("tables", src + "/experiments/reference/thesis_tables.json", "the thesis tables (project copy)"),
       OptionSpec::text("specs", src + "/experiments/specs", "folder of experiment specs, one per table id"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
@@ -42,7 +42,8 @@ int cmd_reproduce(const Args& argv) {
       OptionSpec::flag("resume", "continue an interrupted run from <out>/reproduce.checkpoint.jsonl"),
       OptionSpec::flag("keep_checkpoint", "keep the checkpoint after a complete run"),
       OptionSpec::flag("no_figures", "skip the SVG figures"),
-      OptionSpec::flag("list", "only list the tables and whether each has a spec")};
+      OptionSpec::flag("list", "only list the tables and whether each has a spec")},
+      physics_options());
   const CliArgs args(argv, specs);
   if (print_help_if_asked(args, "walker reproduce [options]",
                           "Run the experiment spec of every thesis table and write results/<id>.json and\n"
@@ -94,6 +95,7 @@ int cmd_reproduce(const Args& argv) {
   o.checkpoint_path = out + "/reproduce.checkpoint.jsonl";
   o.resume = args.flag("resume");
   o.trial = default_trial_options();
+  if (args.has("dt_s") || args.has("stepper")) o.trial.physics = read_physics(args);
   const TableRunOutput run = run_tables(chosen, tables, gait, o);
 
   const int threads = resolve_thread_count(o.threads);
@@ -116,8 +118,9 @@ int cmd_reproduce(const Args& argv) {
     for (const auto& f : write_trajectory_figures(gait, o.trial, out + "/figures", o.quick ? 3.0 : 12.0)) figures.push_back(f);
   }
   nlohmann::ordered_json info;
-  info["command"] = "walker reproduce" + std::string(o.quick ? " --quick" : "") +
-                    (args.text("only").empty() ? "" : " --only " + args.text("only"));
+  std::string command = "walker reproduce";
+  for (const auto& a : argv) command += " " + a;
+  info["command"] = command;
   info["context"] = make_context(make_run_context({{"only", args.text("only")}, {"quick", o.quick}}, to_json(o.trial.physics), 0, threads));
   info["jobs"] = run.jobs;
   info["evaluated"] = run.evaluated;

@@ -226,8 +226,9 @@ std::vector<Finding> check_findings(const TablesById& t) {
       if (g.size() >= 3) {
         const PowerLawFit fit = fit_power_law(g, fq);
         const PowerLawFit thesis_fit = fit_power_law(tg, tf);
+        const bool decided = fit.se_k <= 0.1;
         const bool holds = std::abs(fit.k - 0.5) <= std::max(0.1, 2 * fit.se_k);
-        f.push_back({claim, holds ? "holds" : "does not hold",
+        f.push_back({claim, !decided ? "inconclusive" : holds ? "holds" : "does not hold",
                      "ours k = " + fmt(fit.k) + " +- " + fmt(fit.se_k) + " (R^2 " + fmt(fit.r_squared_log) + "); the thesis's own rows give k = " +
                          fmt(thesis_fit.k) + " +- " + fmt(thesis_fit.se_k)});
       } else {
