@@ -98,3 +98,9 @@ TEST(Cli, StandAndShortRunSucceed) {
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("\"walk_time_s\""), std::string::npos);
 }
+
+TEST(Cli, BenchQuickSmoke) {
+  const Outcome o = walker("bench --quick");
+  EXPECT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("bit-identical"), std::string::npos) << o.output;
+}
