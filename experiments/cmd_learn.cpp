@@ -30,7 +30,6 @@ int cmd_learn(const Args& argv) {
   if (gait_path.empty()) {
     gait_path = args.text("out");
     if (const int rc = run_learn(csv_path, gait_path, std::cerr); rc != 0) return rc;
-    std::cout << "wrote " << gait_path << "\n";
   }
   if (!args.text("figures").empty()) {
     std::filesystem::create_directories(args.text("figures"));
