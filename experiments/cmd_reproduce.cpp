@@ -38,6 +38,7 @@ int cmd_reproduce(const Args& argv) {
       OptionSpec::text("out", "results", "output folder: <id>.json, REPORT.md, figures/"),
       OptionSpec::text("only", "", "comma-separated table ids to run (the report keeps the others' last results)"),
       OptionSpec::number({"threads", "1", 0, 0, 256, "worker threads (0 = all cores)"}),
+      OptionSpec::number({"repeats", "1", 3, 1, 32, "trials per row, at CPG start phases 2 pi k / repeats (median reported)"}),
       OptionSpec::flag("quick", "short smoke version: 3 s trials, 3-point frequency grids"),
       OptionSpec::flag("resume", "continue an interrupted run from <out>/reproduce.checkpoint.jsonl"),
       OptionSpec::flag("keep_checkpoint", "keep the checkpoint after a complete run"),
@@ -94,6 +95,7 @@ int cmd_reproduce(const Args& argv) {
   o.threads = static_cast<int>(args.number("threads"));
   o.checkpoint_path = out + "/reproduce.checkpoint.jsonl";
   o.resume = args.flag("resume");
+  o.repeats = static_cast<int>(args.number("repeats"));
   o.trial = default_trial_options();
   if (args.has("dt_s") || args.has("stepper")) o.trial.physics = read_physics(args);
   const TableRunOutput run = run_tables(chosen, tables, gait, o);

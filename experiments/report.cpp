@@ -307,6 +307,9 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
   o << "## How to read this\n\n"
        "- **Walk time** is counted from the start of the CPG (after a 0.5 s settle) to the fall; `∞` means the robot was "
        "still walking when the trial ended (60 s, the thesis's \"ever, for us, means at least one minute\").\n"
+       "- **Repeats**: each trial row runs at three CPG start phases (0, 2π/3, 4π/3 rad); the table shows the median "
+       "(∞ when the median trial walks on) and the share of the three that walk on. Walk times near a stability "
+       "boundary are chaotic (sim/README.md), so one trial is one sample.\n"
        "- **Falls** (sim/fall_detector.hpp): a body other than a foot touches the ground, the waist drops below 0.15 m, "
        "or the torso tilts more than 1 rad.\n"
        "- **Gains** are entered in thesis units and mapped to SI once, in core/reflex_scales.hpp; where a scale is a "
@@ -343,13 +346,18 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
       for (const auto& a : tbl["assumptions"]) o << "- " << a.get<std::string>() << "\n";
       o << "\n";
     }
-    o << "| row | parameters | thesis " << tbl.value("thesis_key", "") << " | ours " << tbl.value("measure", "") << " | status |\n|---|---|---|---|---|\n";
+    o << "| row | parameters | thesis " << tbl.value("thesis_key", "") << " | ours " << tbl.value("measure", "")
+      << " | walks on | status |\n|---|---|---|---|---|---|\n";
     for (const auto& row : tbl["rows"]) {
       std::string params;
       for (const auto& [k, v] : row["params"].items()) params += (params.empty() ? "" : ", ") + k + " = " + cell(v);
       if (row.contains("label")) params = row["label"].get<std::string>() + (params.empty() ? "" : ": " + params);
       o << "| " << row["row"] << " | " << (params.empty() ? "–" : params) << " | " << cell(row["compare"]["thesis"]) << " | "
-        << cell(row["compare"]["ours"]) << " | " << cell(row.value("status", ojson(""))) << " |\n";
+        << cell(row["compare"]["ours"]) << " | "
+        << (row.contains("walks_on_share") ? fmt(row["walks_on_share"].get<double>() * row["repeats"].size(), 2) + "/" +
+                                                 std::to_string(row["repeats"].size())
+                                           : "–")
+        << " | " << cell(row.value("status", ojson(""))) << " |\n";
     }
     const ojson& a = tbl["agreement"];
     o << "\nAgreement: walks-on " << (a.contains("walks_on_agreement_share") ? fmt(a["walks_on_agreement_share"].get<double>()) : "–")

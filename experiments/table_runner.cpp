@@ -1,5 +1,6 @@
 #include "experiments/table_runner.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -25,6 +26,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 struct Job {
   int spec = 0;
   int row = 0;
+  int repeat = 0;
   int grid = -1;  // best_frequency: index into the frequency grid
   bool stand = false;
   TrialSetup setup;
@@ -33,6 +35,12 @@ struct Job {
 };
 
 nlohmann::json plain(const nlohmann::ordered_json& j) { return nlohmann::json::parse(j.dump()); }
+
+// A number from a result detail; NaN when absent or null (a non-finite value).
+double number_in(const nlohmann::json& detail, const std::string& key) {
+  const auto it = detail.find(key);
+  return it != detail.end() && it->is_number() ? it->get<double>() : kNaN;
+}
 
 std::vector<double> quick_grid(const std::vector<double>& g) {
   if (g.size() <= 3) return g;
@@ -87,7 +95,7 @@ std::pair<double, int> best_frequency(const std::vector<double>& grid, const std
     if (is_error(e)) continue;
     double key;
     if (e.status == "walking") {
-      const double roll = e.detail.value("tilt_roll_rms_rad", 1.0), pitch = e.detail.value("tilt_pitch_rms_rad", 1.0);
+      const double roll = number_in(e.detail, "tilt_roll_rms_rad"), pitch = number_in(e.detail, "tilt_pitch_rms_rad");
       key = 1e6 - (roll * roll + pitch * pitch);
     } else {
       key = e.score;
@@ -105,6 +113,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   std::vector<Job> jobs;
   std::vector<ParamRow> rows;
   std::vector<std::vector<double>> grids(specs.size());
+  const int repeats = o.quick ? 1 : std::max(1, o.repeats);
   for (size_t si = 0; si < specs.size(); ++si) {
     const ExperimentSpec& s = specs[si];
     grids[si] = o.quick ? quick_grid(s.frequency_grid) : s.frequency_grid;
@@ -135,9 +144,19 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
           jobs.push_back(g);
           rows.push_back(gp);
         }
-      } else {
+      } else if (s.kind == SpecKind::stand) {
         jobs.push_back(job);
         rows.push_back(pr);
+      } else {
+        for (int k = 0; k < repeats; ++k) {
+          Job rj = job;
+          rj.repeat = k;
+          rj.setup.condition.start_phase_rad += 2.0 * M_PI * k / repeats;
+          ParamRow rp = pr;
+          rp.values.push_back({"start_phase_rad", rj.setup.condition.start_phase_rad});
+          jobs.push_back(rj);
+          rows.push_back(rp);
+        }
       }
     }
   }
@@ -151,7 +170,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   ro.resume = o.resume;
   ro.overwrite = true;
   ro.spec = {{"specs", spec_id}, {"quick", o.quick}, {"physics", plain(nlohmann::ordered_json(to_json(o.trial.physics)))},
-             {"control_dt_s", o.trial.control_dt_s}};
+             {"control_dt_s", o.trial.control_dt_s}, {"repeats", repeats}};
   std::unique_ptr<Progress> progress;
   if (o.show_progress) {
     progress = std::make_unique<Progress>("reproduce", jobs.size());
@@ -170,7 +189,12 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   out.wall_time_s = run.wall_time_s;
   std::vector<std::vector<std::vector<const Evaluation*>>> by_row(specs.size());
   for (size_t si = 0; si < specs.size(); ++si) by_row[si].resize(specs[si].rows.size());
-  for (size_t k = 0; k < jobs.size(); ++k) by_row[jobs[k].spec][jobs[k].row].push_back(&run.results[k]);
+  std::vector<std::vector<std::vector<double>>> phase_by_row(specs.size());
+  for (size_t si = 0; si < specs.size(); ++si) phase_by_row[si].resize(specs[si].rows.size());
+  for (size_t k = 0; k < jobs.size(); ++k) {
+    by_row[jobs[k].spec][jobs[k].row].push_back(&run.results[k]);
+    phase_by_row[jobs[k].spec][jobs[k].row].push_back(jobs[k].setup.condition.start_phase_rad);
+  }
 
   for (size_t si = 0; si < specs.size(); ++si) {
     const ExperimentSpec& s = specs[si];
@@ -220,18 +244,45 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
         for (size_t gi = 0; gi < grids[si].size(); ++gi) {
           const Evaluation& e = *by_row[si][ri][gi];
           sweep.push_back({{"speed", grids[si][gi]}, {"status", e.status}, {"walk_time", walk_time_cell(e)},
-                           {"tilt_roll_rms_rad", e.detail.value("tilt_roll_rms_rad", kNaN)},
-                           {"tilt_pitch_rms_rad", e.detail.value("tilt_pitch_rms_rad", kNaN)},
-                           {"distance_m", e.detail.value("distance_m", kNaN)}});
+                           {"tilt_roll_rms_rad", number_or_null(number_in(e.detail, "tilt_roll_rms_rad"))},
+                           {"tilt_pitch_rms_rad", number_or_null(number_in(e.detail, "tilt_pitch_rms_rad"))},
+                           {"distance_m", number_or_null(number_in(e.detail, "distance_m"))}});
         }
         r["sweep"] = sweep;
         r["status"] = best_i >= 0 ? by_row[si][ri][best_i]->status : "none";
-      } else {
+      } else if (s.kind == SpecKind::stand) {
         const Evaluation& e = *by_row[si][ri][0];
         r["status"] = e.status;
         r["result"] = e.detail;
-        if (s.measure == "walk_time_s") ours_value = walk_time_cell(e);
-        else if (e.detail.contains(s.measure)) ours_value = e.detail[s.measure];
+        if (e.detail.contains(s.measure)) ours_value = e.detail[s.measure];
+      } else {
+        // Median over the start phases; "inf" when the median trial walks on.
+        const auto& evals = by_row[si][ri];
+        std::vector<double> values;
+        int on = 0;
+        nlohmann::ordered_json reps = nlohmann::ordered_json::array();
+        for (size_t k = 0; k < evals.size(); ++k) {
+          const Evaluation* e = evals[k];
+          const bool walking = e->status == "walking";
+          on += walking ? 1 : 0;
+          reps.push_back({{"start_phase_rad", phase_by_row[si][ri][k]}, {"status", e->status},
+                          {"walk_time_s", walk_time_cell(*e)},
+                          {s.measure, e->detail.contains(s.measure) ? e->detail[s.measure] : nlohmann::json(nullptr)}});
+          const double v = s.measure == "walk_time_s" ? (walking ? trial_duration : e->score)
+                                                      : number_in(e->detail, s.measure);
+          if (std::isfinite(v)) values.push_back(v);
+        }
+        r["status"] = on * 2 > static_cast<int>(evals.size()) ? "walking" : evals[0]->status;
+        r["walks_on_share"] = static_cast<double>(on) / evals.size();
+        r["repeats"] = reps;
+        r["result"] = evals[0]->detail;
+        if (!values.empty()) {
+          std::sort(values.begin(), values.end());
+          const size_t n = values.size();
+          const double median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+          if (s.measure == "walk_time_s" && median >= trial_duration) ours_value = "inf";
+          else ours_value = median;
+        }
       }
       r["compare"] = {{"thesis", thesis_value}, {"ours", ours_value}};
       if (s.measure == "walk_time_s" && (thesis_value.is_number() || thesis_value.is_string())) {

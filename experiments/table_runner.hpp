@@ -18,6 +18,10 @@ struct TableRunOptions {
   std::string checkpoint_path;   // empty: none
   bool resume = false;
   bool show_progress = true;
+  // Trials per row (trials and scaling_law kinds), at CPG start phases 2 pi k / repeats:
+  // a walk time near a stability boundary is one sample of a chaotic process, so the
+  // table reports the median and the share that walk on.
+  int repeats = 3;
   TrialOptions trial = TrialOptions{};
 };
 

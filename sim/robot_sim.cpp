@@ -324,7 +324,8 @@ void RobotSim::step() {
 
   if (physics_.stepper == Stepper::world_step) dWorldStep(s.world, physics_.dt_s);
   else dWorldQuickStep(s.world, physics_.dt_s);
-  time_s_ += physics_.dt_s;
+  ++steps_;
+  time_s_ = steps_ * physics_.dt_s;  // no drift from summing dt
 
   // Motor torque about each hinge axis, from the joint feedback on the child body,
   // taken about the anchor: tau = (t1 - r1 x f1) . axis.

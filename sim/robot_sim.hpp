@@ -73,6 +73,7 @@ class RobotSim {
   DofArray target_rad_{};
   DofArray torque_Nm_{};
   bool motors_on_ = true;
+  long steps_ = 0;
   double time_s_ = 0.0;
   double total_mass_kg_ = 0.0;
   SensorFrame sensors_{};
