@@ -20,8 +20,8 @@ PlotSpec joint_plot(const TrialRecording& rec, Dof dof, const std::string& title
   p.title = title;
   p.x_label = "t [s]";
   p.y_label = std::string(kDofThesisNames[index(dof)]) + " [rad]";
-  PlotSeries alpha{"CPG alpha", {}, {}, "#7f7f7f", 1.0, true};
-  PlotSeries theta{"desired theta = alpha + beta", {}, {}, "#d62728", 1.2, false};
+  PlotSeries alpha{"CPG", {}, {}, "#7f7f7f", 1.0, true};
+  PlotSeries theta{"desired", {}, {}, "#d62728", 1.2, false};
   PlotSeries real{"real", {}, {}, "#1f77b4", 1.2, false};
   for (size_t i = 0; i < rec.t_s.size(); ++i) {
     alpha.x.push_back(rec.t_s[i]), alpha.y.push_back(rec.alpha_rad[i][index(dof)]);
@@ -29,6 +29,19 @@ PlotSpec joint_plot(const TrialRecording& rec, Dof dof, const std::string& title
     real.x.push_back(rec.t_s[i]), real.y.push_back(rec.angle_rad[i][index(dof)]);
   }
   p.series = {alpha, theta, real};
+  return p;
+}
+
+// The reflex alone: beta = desired - CPG (the thesis's "difference" panels).
+PlotSpec beta_plot(const TrialRecording& rec, Dof dof) {
+  PlotSpec p;
+  p.title = "reflex beta = desired - CPG";
+  p.x_label = "t [s]";
+  p.y_label = "beta [rad]";
+  PlotSeries beta{"beta", {}, {}, "#2ca02c", 1.2, false};
+  for (size_t i = 0; i < rec.t_s.size(); ++i)
+    beta.x.push_back(rec.t_s[i]), beta.y.push_back(rec.theta_rad[i][index(dof)] - rec.alpha_rad[i][index(dof)]);
+  p.series = {beta};
   return p;
 }
 
@@ -53,7 +66,9 @@ std::vector<std::string> write_trajectory_figures(std::shared_ptr<const LearnedG
     TrialOptions o = options;
     o.record = true;
     const TrialResult r = run_trial(hoap2_model(), gait, s.condition, s.gains, o);
-    write_text_file(dir + "/" + ft.file, render_svg(joint_plot(*r.recording, ft.dof, ft.title + ", speed 1.1"), 900, 360));
+    write_text_file(dir + "/" + ft.file,
+                    render_svg_grid({joint_plot(*r.recording, ft.dof, ft.title + ", speed 1.1"), beta_plot(*r.recording, ft.dof)},
+                                    1, 900, 300));
     files.push_back(ft.file);
   }
   return files;
