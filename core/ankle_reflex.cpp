@@ -14,12 +14,6 @@ double ankle_eq16_beta_rad(double k_rad_s_per_N, double c_N, double t_s, double 
   return -k_rad_s_per_N * c_N / elapsed_s;                      // eq. 16
 }
 
-double AnkleEq17Integrator::step(double c_N) {
-  beta_rad_ += -k_ * (c_N - c_prev_N_);  // eq. 17: d(beta) = B3 dc
-  c_prev_N_ = c_N;
-  return beta_rad_;
-}
-
 AnkleReflex::AnkleReflex(AnkleVariant variant, double k_si)
     : variant_(variant), k_(k_si), eq17_{AnkleEq17Integrator(k_si), AnkleEq17Integrator(k_si)} {}
 

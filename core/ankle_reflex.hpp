@@ -19,6 +19,7 @@
 // alpha + beta to the joint range.
 #include <array>
 
+#include "core/derivative_reflex.hpp"
 #include "core/sensor_frame.hpp"
 #include "core/support_phase.hpp"
 
@@ -44,17 +45,10 @@ double ankle_eq16_beta_rad(double k_rad_s_per_N, double c_N, double t_s, double 
 // (the centred CoP, the same reference as eq. 15), so without clamping beta = -k c exactly up to
 // rounding. No reset and no decay at landing: at touchdown c_prev is the swing foot's 0, so beta
 // starts at 0 and follows the CoP change smoothly from there; at lift-off it returns to 0 with c.
-class AnkleEq17Integrator {
+// eq. 17 on one foot: d(beta) = -k dc (the sign: see above).
+class AnkleEq17Integrator : public DerivativeReflex {
  public:
-  explicit AnkleEq17Integrator(double k_rad_per_N) : k_(k_rad_per_N) {}
-  double step(double c_N);
-  double beta_rad() const { return beta_rad_; }
-  void reset() { c_prev_N_ = 0.0; beta_rad_ = 0.0; }
-
- private:
-  double k_;
-  double c_prev_N_ = 0.0;
-  double beta_rad_ = 0.0;
+  explicit AnkleEq17Integrator(double k_rad_per_N) : DerivativeReflex(-k_rad_per_N) {}
 };
 
 // Both feet, one variant.

@@ -23,11 +23,8 @@ std::optional<double> sagittal_signal(SagittalSignal signal, const SensorFrame& 
 
 double SagittalReflex::step(const SensorFrame& frame) {
   const std::optional<double> c = sagittal_signal(signal_, frame);
-  if (!c) return beta_rad_;  // flight: hold
-  const double sign = signal_ == SagittalSignal::com_over_support_m ? 1.0 : -1.0;
-  beta_rad_ += sign * k_ * (*c - c_prev_);  // eq. 25: d(beta) = B4 dc
-  c_prev_ = *c;
-  return beta_rad_;
+  if (!c) return integrator_.beta_rad();  // flight: hold
+  return integrator_.step(*c);            // eq. 25: d(beta) = B4 dc
 }
 
 const char* to_string(SagittalSignal s) {

@@ -25,6 +25,7 @@
 // (rad/N).
 #include <optional>
 
+#include "core/derivative_reflex.hpp"
 #include "core/sensor_frame.hpp"
 
 namespace walker {
@@ -39,17 +40,17 @@ std::optional<double> sagittal_signal(SagittalSignal signal, const SensorFrame& 
 
 class SagittalReflex {
  public:
-  SagittalReflex(SagittalSignal signal, double k_si) : signal_(signal), k_(k_si) {}
+  // CoM reading: d(beta) = +k dc; CoP reading: d(beta) = -k dc (see above).
+  SagittalReflex(SagittalSignal signal, double k_si)
+      : signal_(signal), integrator_(signal == SagittalSignal::com_over_support_m ? k_si : -k_si) {}
   // beta for l_ankle1 and r_ankle1 alike, rad.
   double step(const SensorFrame& frame);
-  double beta_rad() const { return beta_rad_; }
-  void reset() { c_prev_ = 0.0; beta_rad_ = 0.0; }
+  double beta_rad() const { return integrator_.beta_rad(); }
+  void reset() { integrator_.reset(); }
 
  private:
   SagittalSignal signal_;
-  double k_;
-  double c_prev_ = 0.0;
-  double beta_rad_ = 0.0;
+  DerivativeReflex integrator_;  // eq. 25
 };
 
 const char* to_string(SagittalSignal s);

@@ -10,10 +10,7 @@ double torso_signal(TorsoSignal signal, const SensorFrame& frame) {
 }
 
 double TorsoReflex::step(const SensorFrame& frame) {
-  const double c = torso_signal(signal_, frame);
-  beta_rad_ += -k_ * (c - c_prev_);  // eq. 26: d(beta) = B dc, bend against the lean
-  c_prev_ = c;
-  return beta_rad_;
+  return integrator_.step(torso_signal(signal_, frame));  // eq. 26: d(beta) = -B dc
 }
 
 const char* to_string(TorsoSignal s) { return s == TorsoSignal::tilt_pitch_rad ? "tilt" : "rate"; }

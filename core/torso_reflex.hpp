@@ -13,6 +13,7 @@
 // Integration as eq. 17: beta += -k (c - c_prev) from beta = 0 at c_prev = 0 (upright / at rest),
 // so a slope present from t = 0 is compensated too. k in SI: kScaleTorsoTilt x B_torso (rad/rad)
 // or kScaleTorsoRate x B_torso (rad per rad/s).
+#include "core/derivative_reflex.hpp"
 #include "core/sensor_frame.hpp"
 
 namespace walker {
@@ -23,16 +24,14 @@ double torso_signal(TorsoSignal signal, const SensorFrame& frame);
 
 class TorsoReflex {
  public:
-  TorsoReflex(TorsoSignal signal, double k_si) : signal_(signal), k_(k_si) {}
+  TorsoReflex(TorsoSignal signal, double k_si) : signal_(signal), integrator_(-k_si) {}
   double step(const SensorFrame& frame);  // beta for Dof::torso, rad
-  double beta_rad() const { return beta_rad_; }
-  void reset() { c_prev_ = 0.0; beta_rad_ = 0.0; }
+  double beta_rad() const { return integrator_.beta_rad(); }
+  void reset() { integrator_.reset(); }
 
  private:
   TorsoSignal signal_;
-  double k_;
-  double c_prev_ = 0.0;
-  double beta_rad_ = 0.0;
+  DerivativeReflex integrator_;  // eq. 26, bending against the lean
 };
 
 const char* to_string(TorsoSignal s);
