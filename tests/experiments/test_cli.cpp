@@ -100,6 +100,7 @@ TEST(Cli, StandAndShortRunSucceed) {
 }
 
 TEST(Cli, BenchQuickSmoke) {
+  if (!std::filesystem::exists(WALKER_REFERENCE_DIR "/hoap2_walk.csv")) GTEST_SKIP() << "no walk CSV beside the checkout";
   const Outcome o = walker("bench --quick");
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("bit-identical"), std::string::npos) << o.output;

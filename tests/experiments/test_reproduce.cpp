@@ -86,6 +86,7 @@ TEST(Reproduce, UnknownTableIsAUsageError) {
 }
 
 TEST(Reproduce, PhysicsStudySmoke) {
+  if (!fs::exists(WALKER_REFERENCE_DIR "/hoap2_walk.csv")) GTEST_SKIP() << "no walk CSV beside the checkout";
   const fs::path d = fresh_dir("study");
   const Outcome o = walker("physics-study --quick --out " + (d / "study.json").string());
   EXPECT_EQ(o.code, 0) << o.output;
