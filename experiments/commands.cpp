@@ -11,6 +11,9 @@ const std::vector<Command>& commands() {
       {"replay", "replay the real walk open loop on the model", cmd_replay},
       {"physics-study", "compare steppers and step sizes (the dt study)", cmd_physics_study},
       {"bench", "steps per second and real-time factor, settings side by side", cmd_bench},
+      {"optimize", "optimise reflex gains for a condition set (graded score, LHS + Subplex)", cmd_optimize},
+      {"scaling-laws", "optimised gains against speed, fitted laws vs the thesis's scheme", cmd_scaling_laws},
+      {"records", "speed, slope, turn-radius and gravity records from optimised gains", cmd_records},
   };
   return list;
 }
