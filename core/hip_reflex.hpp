@@ -16,7 +16,7 @@
 // the left; HOAP2_MODEL.md §3: ankle roll + = sole normal to +y), and so G = -k_G x alpha
 // (leaning right shrinks the hip2 cycle). During development, a scan at speed 1.1 with the
 // reversed ankle sense made every fall come sooner (2.3-3.4 s against 4.8 s without the reflex),
-// while the sense above walked the whole minute at 0.3 rad/rad (for G gains of -2 to +0.5 per rad).
+// while the sense above walked the whole minute at 0.3 rad/rad (for k_G from -0.5 to 2 per rad, in the sense above).
 // Gains in SI: k_G = kScaleHipG x B1 (1/rad), k_ankle = kScaleHipAnkle x B2 (rad/rad).
 
 namespace walker {
