@@ -7,6 +7,7 @@
 #include "core/config_reader.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
+#include "experiments/records_report.hpp"
 #include "experiments/report.hpp"
 #include "experiments/table_runner.hpp"
 #include "experiments/trajectory_figures.hpp"
@@ -128,7 +129,7 @@ int cmd_reproduce(const Args& argv) {
   info["evaluated"] = run.evaluated;
   info["resumed"] = run.resumed;
   info["wall_time_s"] = run.wall_time_s;
-  write_text_atomic(out + "/REPORT.md", render_report(all, order, info, check_findings(all), figures));
+  write_text_atomic(out + "/REPORT.md", render_report(all, order, info, check_findings(all), figures, render_records_section(out)));
   if (!args.flag("keep_checkpoint")) std::filesystem::remove(o.checkpoint_path);
   std::cout << "ran " << run.evaluated << " trials (" << run.resumed << " resumed) of " << chosen.size()
             << " tables in " << run.wall_time_s << " s on " << threads << " threads; wrote " << out << "/REPORT.md\n";

@@ -294,7 +294,8 @@ std::vector<std::string> write_report_figures(const TablesById& t, const std::st
 }
 
 std::string render_report(const TablesById& t, const std::vector<std::string>& order, const ojson& run,
-                          const std::vector<Finding>& findings, const std::vector<std::string>& figures) {
+                          const std::vector<Finding>& findings, const std::vector<std::string>& figures,
+                          const std::string& extra_markdown) {
   std::ostringstream o;
   o << "# Reproduction of the thesis tables\n\n";
   o << "Produced by `" << run.value("command", "walker reproduce") << "`; never edited by hand.\n\n";
@@ -331,6 +332,7 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
   }
   o << "\n## The thesis's findings, checked\n\n| finding | verdict | our evidence |\n|---|---|---|\n";
   for (const auto& f : findings) o << "| " << f.claim << " | **" << f.verdict << "** | " << f.evidence << " |\n";
+  if (!extra_markdown.empty()) o << "\n" << extra_markdown << "\n";
   if (!figures.empty()) {
     o << "\n## Figures\n\n";
     for (const auto& fig : figures) o << "- [" << fig << "](figures/" << fig << ")\n";

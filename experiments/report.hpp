@@ -24,6 +24,6 @@ std::vector<std::string> write_report_figures(const TablesById& tables, const st
 
 std::string render_report(const TablesById& tables, const std::vector<std::string>& table_order,
                           const nlohmann::ordered_json& run_info, const std::vector<Finding>& findings,
-                          const std::vector<std::string>& figures);
+                          const std::vector<std::string>& figures, const std::string& extra_markdown = "");
 
 }  // namespace walker

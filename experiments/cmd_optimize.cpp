@@ -1,0 +1,316 @@
+// walker optimize: optimise reflex gains for a condition set (speeds, slopes, gravities,
+// ...): LHS + Subplex over a search space, on the graded score of experiments/gain_objective.hpp,
+// then the best distinct points re-run at the full duration and the winner re-evaluated at
+// other start phases.
+#include <iostream>
+#include <sstream>
+
+#include "core/config_reader.hpp"
+#include "experiments/commands.hpp"
+#include "experiments/common_options.hpp"
+#include "experiments/gain_objective.hpp"
+#include "experiments/progress.hpp"
+#include "experiments/trial_options.hpp"
+#include "search/parallel_evaluate.hpp"
+#include "search/result_table.hpp"
+
+namespace walker {
+
+namespace {
+
+const char* const kDefaultSpace = "B_ankle:0.001:3:log,B_knee:10:1000:log,B_ankle_bis:0.01:3:log";
+
+// The condition lists: option/config name -> condition value name.
+const std::vector<std::pair<std::string, std::string>>& condition_lists() {
+  static const std::vector<std::pair<std::string, std::string>> l = {{"speeds", "speed"},
+                                                                     {"slope_deg", "slope_deg"},
+                                                                     {"gravity_mps2", "gravity_mps2"},
+                                                                     {"amplitude", "amplitude"},
+                                                                     {"start_phase_rad", "start_phase_rad"}};
+  return l;
+}
+
+const ParamSpec& condition_spec(const std::string& name) {
+  for (const ParamSpec& p : condition_param_specs())
+    if (p.name == name) return p;
+  throw std::logic_error("no condition spec " + name);
+}
+
+std::string join(const std::vector<double>& v) {
+  std::ostringstream o;
+  for (std::size_t i = 0; i < v.size(); ++i) o << (i ? "," : "") << v[i];
+  return o.str();
+}
+
+struct Settings {
+  TrialSetup base;
+  std::vector<std::pair<std::string, std::vector<double>>> lists;  // condition name -> values
+  std::string space = kDefaultSpace;
+  double budget = 200, seed = 1, threads = 0, finalists = 3, local_starts = 2;
+  double global_fraction = 0.4;
+  std::string aggregate = "mean", goal = "walk";
+  double search_duration_s = 30.0, final_duration_s = 60.0;
+  std::vector<double> check_phases = {0.5, 1.5, 2.5, 3.5, 4.5};
+  bool start_from_base = false;
+};
+
+void check_list(const std::string& where, const std::string& name, const std::vector<double>& v) {
+  const ParamSpec& p = condition_spec(name);
+  for (double x : v)
+    if (x < p.min_value || x > p.max_value) {
+      std::ostringstream m;
+      m << where << ": " << x << " is outside [" << p.min_value << ", " << p.max_value << "] " << p.unit;
+      throw UsageError(m.str());
+    }
+}
+
+// The config file, strict: {"condition", "reflexes", "variants", "gains"} as walker run's,
+// "conditions": {"speeds": [..], "slope_deg": [..], ...}, "space": "name:lo:hi:scale,..." or
+// [{"name", "lower", "upper", "scale"}], and the search settings by their option names.
+void read_config(const std::string& path, Settings& s) {
+  ConfigReader cfg = ConfigReader::from_file(path);
+  if (cfg.child("condition").has("duration_s"))
+    cfg.child("condition").fail("duration_s", "set search_duration_s and final_duration_s instead");
+  s.base = read_trial_setup(cfg, s.base);
+  ConfigReader lists = cfg.child("conditions");
+  for (const auto& [opt, name] : condition_lists()) {
+    const ParamSpec& p = condition_spec(name);
+    if (lists.has(opt)) s.lists.push_back({name, lists.numbers(opt, {}, p.min_value, p.max_value)});
+  }
+  if (cfg.has("space")) {
+    if (cfg.node().at("space").is_array()) {
+      std::string text;
+      for (ConfigReader d : cfg.children("space")) {
+        std::ostringstream item;
+        item.precision(17);
+        item << d.string("name", "") << ":" << d.number("lower", 0, -1e300, 1e300) << ":"
+             << d.number("upper", 0, -1e300, 1e300) << ":" << d.string("scale", "linear", {"linear", "log"});
+        text += (text.empty() ? "" : ",") + item.str();
+      }
+      s.space = text;
+    } else {
+      s.space = cfg.string("space", kDefaultSpace);
+    }
+    try {
+      parse_search_space(s.space);
+    } catch (const std::invalid_argument& e) {
+      cfg.fail("space", e.what());
+    }
+  }
+  s.budget = cfg.integer("budget", static_cast<int>(s.budget), 1, 100000);
+  s.seed = cfg.integer("seed", static_cast<int>(s.seed), 0, 2147483647);
+  s.threads = cfg.integer("threads", static_cast<int>(s.threads), 0, 256);
+  s.finalists = cfg.integer("finalists", static_cast<int>(s.finalists), 1, 100);
+  s.local_starts = cfg.integer("local_starts", static_cast<int>(s.local_starts), 1, 64);
+  s.global_fraction = cfg.number("global_fraction", s.global_fraction, 0.0, 1.0);
+  s.aggregate = cfg.string("aggregate", s.aggregate, {"mean", "min"});
+  s.goal = cfg.string("goal", s.goal, {"walk", "tight_turn"});
+  s.search_duration_s = cfg.number("search_duration_s", s.search_duration_s, 0.1, 3600);
+  s.final_duration_s = cfg.number("final_duration_s", s.final_duration_s, 0.1, 3600);
+  s.check_phases = cfg.numbers("check_phases_rad", s.check_phases, -6.2832, 6.2832);
+  s.start_from_base = cfg.boolean("start_from_base", s.start_from_base);
+  cfg.finish();
+}
+
+}  // namespace
+
+int cmd_optimize(const Args& argv) {
+  const Settings d;
+  std::vector<OptionSpec> specs = {
+      OptionSpec::text("config", "", "JSON settings (keys as these options; see the summary); options override it"),
+      OptionSpec::text("gait", default_gait_path(), "learned gait file"),
+      OptionSpec::text("out", "optimize.json", "output JSON file"),
+      OptionSpec::text("speeds", "", "condition set: speed multipliers, e.g. 1.2,1.25"),
+      OptionSpec::text("slope_deg", "", "condition set: slopes [deg]"),
+      OptionSpec::text("gravity_mps2", "", "condition set: gravities [m/s^2]"),
+      OptionSpec::text("amplitude", "", "condition set: amplitude multipliers"),
+      OptionSpec::text("start_phase_rad", "", "condition set: CPG start phases [rad]"),
+      OptionSpec::text("space", kDefaultSpace,
+                       "search space name:lower:upper[:log|linear],...; names: gains, alpha_plus_beta_rad, amplitude, speed"),
+      OptionSpec::number({"budget", "1", d.budget, 1, 100000, "objective evaluations (each runs every condition)"}),
+      OptionSpec::number({"seed", "1", d.seed, 0, 2147483647, "LHS seed; same seed -> same history"}),
+      OptionSpec::number({"threads", "1", d.threads, 0, 256, "worker threads (0 = all cores); no effect on results"}),
+      OptionSpec::text("aggregate", d.aggregate, "mean or min of the scores over the conditions"),
+      OptionSpec::text("goal", d.goal, "walk, or tight_turn (adds the turn-radius term)"),
+      OptionSpec::number({"search_duration_s", "s", d.search_duration_s, 0.1, 3600, "trial length during the search"}),
+      OptionSpec::number({"final_duration_s", "s", d.final_duration_s, 0.1, 3600, "trial length of the finalists and re-evaluation"}),
+      OptionSpec::number({"finalists", "1", d.finalists, 1, 100, "best distinct points re-run at final_duration_s"}),
+      OptionSpec::text("check_phases_rad", join(d.check_phases), "start phases of the re-evaluation [rad]"),
+      OptionSpec::number({"local_starts", "1", d.local_starts, 1, 64, "Subplex starts after the LHS phase"}),
+      OptionSpec::number({"global_fraction", "1", d.global_fraction, 0, 1, "share of the budget for the LHS phase"}),
+      OptionSpec::flag("start_from_base", "evaluate the fixed gains (clamped into the space) first"),
+      OptionSpec::flag("no_history", "leave the per-evaluation history out of the output"),
+      OptionSpec::flag("quiet", "no progress on stderr")};
+  for (const auto& name : reflex_switch_names()) specs.push_back(OptionSpec::flag(name, "switch on " + name));
+  for (const char* v : {"ankle_variant", "knee_variant", "sagittal_signal", "torso_signal"})
+    specs.push_back(OptionSpec::text(v, "", "eq15|eq16|eq17, eq18|eq20|eq21, com|cop, tilt|rate"));
+  for (const auto& p : reflex_param_specs()) {
+    ParamSpec fixed = p;
+    fixed.help = "fixed gain (when not searched): " + p.help;
+    specs.push_back(OptionSpec::number(fixed));
+  }
+  specs.push_back(OptionSpec::number({"alpha_plus_beta_rad", "rad", 0.0, 0.0, 1.0, "turning, alpha/beta = 0.13/0.11"}));
+  specs = concat(specs, physics_options());
+  const CliArgs args(argv, specs);
+  const ScoreSettings score_doc;
+  if (print_help_if_asked(
+          args, "walker optimize [options]",
+          "Optimise reflex gains over a condition set (the cartesian product of the given lists;\n"
+          "the base condition is speed 1.1, flat, 9.81 m/s^2). Search: LHS then Subplex\n"
+          "(search/optimizer.hpp), deterministic for a seed whatever --threads. Trials run\n"
+          "search_duration_s during the search; the best `finalists` distinct points are re-run\n"
+          "at final_duration_s, the best of them wins and is re-evaluated at check_phases_rad.\n"
+          "Objective (higher is better), per trial:\n  " +
+              score_formula(score_doc) +
+              "\n  goal tight_turn: " + score_formula(ScoreSettings{ScoreGoal::tight_turn, {}}) +
+              "\nthen the mean (or min) over the conditions.\n"
+              "Config keys: condition, reflexes, variants, gains (as walker run), conditions {speeds,\n"
+              "slope_deg, gravity_mps2, amplitude, start_phase_rad: [..]}, space, budget, seed, threads,\n"
+              "aggregate, goal, search_duration_s, final_duration_s, finalists, check_phases_rad,\n"
+              "local_starts, global_fraction, start_from_base.",
+          specs))
+    return 0;
+
+  Settings s;
+  if (!args.text("config").empty()) read_config(args.text("config"), s);
+  try {
+    for (const auto& [opt, name] : condition_lists()) {
+      if (!args.has(opt)) continue;
+      std::vector<double> v;
+      try {
+        v = parse_number_list(args.text(opt));
+      } catch (const std::invalid_argument& e) {
+        throw UsageError("--" + opt + ": " + e.what());
+      }
+      if (v.empty()) throw UsageError("--" + opt + ": empty list");
+      check_list("--" + opt, name, v);
+      bool replaced = false;
+      for (auto& l : s.lists)
+        if (l.first == name) l.second = v, replaced = true;
+      if (!replaced) s.lists.push_back({name, v});
+    }
+    for (const auto& p : reflex_param_specs())
+      if (args.has(p.name)) apply_value(s.base, p.name, args.number(p.name));
+    for (const auto& name : reflex_switch_names())
+      if (args.flag(name)) apply_value(s.base, name, 1.0);
+    if (args.has("alpha_plus_beta_rad")) apply_value(s.base, "alpha_plus_beta_rad", args.number("alpha_plus_beta_rad"));
+    for (const char* v : {"ankle_variant", "knee_variant", "sagittal_signal", "torso_signal"})
+      if (args.has(v)) apply_variant(s.base, v, args.text(v));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(e.what());
+  }
+  const std::vector<std::pair<const char*, double*>> numbers = {
+      {"budget", &s.budget},           {"seed", &s.seed},
+      {"threads", &s.threads},         {"finalists", &s.finalists},
+      {"local_starts", &s.local_starts}, {"global_fraction", &s.global_fraction},
+      {"search_duration_s", &s.search_duration_s}, {"final_duration_s", &s.final_duration_s}};
+  for (const auto& [n, field] : numbers)
+    if (args.has(n)) *field = args.number(n);
+  for (const char* n : {"budget", "seed", "threads", "finalists", "local_starts"})
+    if (args.has(n) && args.number(n) != static_cast<double>(static_cast<long long>(args.number(n))))
+      throw UsageError(std::string("--") + n + ": must be a whole number");
+  if (args.has("space")) s.space = args.text("space");
+  if (args.has("aggregate")) s.aggregate = args.text("aggregate");
+  if (args.has("goal")) s.goal = args.text("goal");
+  if (args.has("check_phases_rad")) {
+    try {
+      s.check_phases = parse_number_list(args.text("check_phases_rad"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--check_phases_rad: ") + e.what());
+    }
+    check_list("--check_phases_rad", "start_phase_rad", s.check_phases);
+  }
+  if (args.flag("start_from_base")) s.start_from_base = true;
+
+  GainSearchSpec spec;
+  spec.base = s.base;
+  try {
+    spec.space = parse_search_space(s.space);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--space: ") + e.what());
+  }
+  try {
+    spec.aggregate = aggregate_from_string(s.aggregate);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--aggregate: ") + e.what());
+  }
+  try {
+    spec.score.goal = score_goal_from_string(s.goal);
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--goal: ") + e.what());
+  }
+  for (const auto& [name, values] : s.lists)
+    for (const Dimension& dim : spec.space.dimensions())
+      if (dim.name == name) throw UsageError("--space: '" + name + "' is searched and also given as a condition list");
+  spec.conditions = condition_product(s.lists);
+  spec.search_duration_s = s.search_duration_s;
+  spec.final_duration_s = s.final_duration_s;
+  spec.finalists = static_cast<std::size_t>(s.finalists);
+  spec.check_phases_rad = s.check_phases;
+  spec.optimizer.budget = static_cast<std::size_t>(s.budget);
+  spec.optimizer.seed = static_cast<std::uint64_t>(s.seed);
+  spec.optimizer.threads = static_cast<int>(s.threads);
+  spec.optimizer.local_starts = static_cast<std::size_t>(s.local_starts);
+  spec.optimizer.global_fraction = s.global_fraction;
+  if (s.start_from_base) {
+    std::vector<double> v;
+    for (const Dimension& dim : spec.space.dimensions()) {
+      TrialSetup probe = s.base;
+      double x = dim.name == "speed" ? probe.condition.speed
+                 : dim.name == "amplitude" ? probe.condition.amplitude
+                 : dim.name == "alpha_plus_beta_rad" ? probe.gains.turn_alpha_rad + probe.gains.turn_beta_rad
+                                                     : *reflex_gain_by_name(probe.gains, dim.name);
+      v.push_back(std::clamp(x, dim.lower, dim.upper));
+    }
+    spec.optimizer.initial_points = {spec.space.make_row(v)};
+  }
+
+  TrialContext ctx;
+  ctx.gait = load_gait(args.text("gait"));
+  ctx.options = default_trial_options();
+  if (args.has("dt_s") || args.has("stepper") || args.has("quick_step_iterations")) ctx.options.physics = read_physics(args);
+  const int threads = resolve_thread_count(spec.optimizer.threads);
+
+  std::unique_ptr<Progress> progress;
+  if (!args.flag("quiet")) {
+    progress = std::make_unique<Progress>("optimize", spec.optimizer.budget);
+    spec.optimizer.on_evaluation = [&](const HistoryEntry&) { progress->tick(); };
+  }
+  const GainSearchOutcome o = run_gain_search(spec, ctx);
+  if (progress) progress->finish();
+
+  nlohmann::ordered_json settings;
+  settings["base"] = to_json(spec.base);
+  nlohmann::ordered_json lists;
+  for (const auto& [name, values] : s.lists) lists[name] = values;
+  settings["condition_lists"] = lists;
+  settings["space"] = s.space;
+  settings["budget"] = s.budget;
+  settings["aggregate"] = s.aggregate;
+  settings["goal"] = s.goal;
+  settings["search_duration_s"] = s.search_duration_s;
+  settings["final_duration_s"] = s.final_duration_s;
+  settings["finalists"] = s.finalists;
+  settings["check_phases_rad"] = s.check_phases;
+  settings["local_starts"] = s.local_starts;
+  settings["global_fraction"] = s.global_fraction;
+  settings["start_from_base"] = s.start_from_base;
+  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(ctx.options.physics),
+                                                 spec.optimizer.seed, threads));
+  std::string command = "walker optimize";
+  for (const auto& a : argv) command += " " + a;
+  table["command"] = command;
+  const nlohmann::ordered_json body = to_json(o, spec, !args.flag("no_history"));  // named: items() must not outlive it
+  for (const auto& [k, v] : body.items()) table[k] = v;
+  write_result_table(args.text("out"), table);
+
+  std::cout << "best " << o.best.to_json().dump() << ": search score " << o.best_search_score << ", final score "
+            << o.best_final_score << "; final walk times";
+  for (const ConditionOutcome& c : o.per_condition) std::cout << " " << c.final_trial.walk_time_s;
+  std::cout << " s; re-evaluation: " << o.phase_walks << "/" << o.phase_trial_count << " walk on; "
+            << o.optimization.evaluations << " evaluations (" << o.trials_run << " trials) in " << o.wall_time_s
+            << " s on " << threads << " threads; wrote " << args.text("out") << "\n";
+  return 0;
+}
+
+}  // namespace walker

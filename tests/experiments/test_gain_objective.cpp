@@ -1,0 +1,188 @@
+// The graded gain objective: longer walks score higher, distance breaks ties among full
+// walks, the score is bounded; the search space parser names bad items; one short gain
+// search is deterministic whatever the thread count.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "experiments/gain_objective.hpp"
+#include "experiments/trial_options.hpp"
+
+namespace walker {
+namespace {
+
+Condition condition(double duration_s = 60.0) {
+  Condition c;
+  c.duration_s = duration_s;
+  return c;
+}
+
+TrialResult trial(double walk_time_s, double distance_m, double tilt_rad = 0.04, bool walked = false) {
+  TrialResult r;
+  r.status = walked ? TrialStatus::walking : TrialStatus::fell;
+  r.walk_time_s = walk_time_s;
+  r.distance_m = distance_m;
+  r.tilt_roll_rms_rad = tilt_rad;
+  r.tilt_pitch_rms_rad = tilt_rad / 2;
+  r.turn_radius_m = std::numeric_limits<double>::quiet_NaN();
+  return r;
+}
+
+TEST(GainObjective, LongerWalkScoresHigher) {
+  const Condition c = condition();
+  double last = -1.0;
+  for (double t : {0.0, 2.5, 3.0, 4.9, 10.0, 30.0, 59.9}) {
+    const double s = gain_score(trial(t, 0.1), c);
+    EXPECT_GT(s, last) << t;
+    last = s;
+  }
+  EXPECT_GT(gain_score(trial(60.0, 0.1, 0.04, true), c), last);
+  // Survival dominates: a fall 0.1 T shorter loses even with the best secondary terms.
+  EXPECT_GT(gain_score(trial(60.0, 0.0, 10.0, true), c), gain_score(trial(53.9, 1e6, 0.0), c));
+}
+
+TEST(GainObjective, DistanceBreaksTiesAmongFullWalks) {
+  const Condition c = condition();
+  const double a = gain_score(trial(60.0, 4.0, 0.04, true), c);
+  const double b = gain_score(trial(60.0, 5.0, 0.04, true), c);
+  EXPECT_GT(b, a);
+  EXPECT_GT(a, 1.0);  // a full walk scores above any fall's survival term
+  // Steadier (less tilt) wins at equal distance.
+  EXPECT_GT(gain_score(trial(60.0, 4.0, 0.02, true), c), gain_score(trial(60.0, 4.0, 0.08, true), c));
+  // Backwards walking counts distance along -x as forward.
+  Condition back = c;
+  back.backwards = true;
+  EXPECT_GT(gain_score(trial(60.0, -5.0, 0.04, true), back), gain_score(trial(60.0, -4.0, 0.04, true), back));
+  EXPECT_EQ(score_parts(trial(60.0, 5.0, 0.04, true), back).progress, 0.0);
+}
+
+TEST(GainObjective, BoundedAndFinite) {
+  const ScoreSettings walk, turn{ScoreGoal::tight_turn, {}};
+  const double walk_max = 1.0 + walk.weights.distance + walk.weights.regularity;
+  const double turn_max = 1.0 + turn.weights.regularity + turn.weights.turn;
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (double t : {0.0, 30.0, 60.0, 1e9, nan})
+    for (double d : {-1e9, 0.0, 3.0, 1e9, nan})
+      for (double tilt : {0.0, 0.05, 1e3, nan}) {
+        TrialResult r = trial(t, d, tilt, t >= 60.0);
+        r.turn_radius_m = 1e-9;
+        for (const ScoreSettings* s : {&walk, &turn}) {
+          const double v = gain_score(r, condition(), *s);
+          EXPECT_TRUE(std::isfinite(v));
+          EXPECT_GE(v, 0.0);
+          EXPECT_LE(v, s == &walk ? walk_max : turn_max);
+        }
+      }
+  TrialResult diverged = trial(60.0, 5.0, 0.01, true);
+  diverged.status = TrialStatus::diverged;
+  EXPECT_EQ(gain_score(diverged, condition()), 0.0);
+}
+
+TEST(GainObjective, TightTurnRanksRadiusOnlyForFullWalks) {
+  const ScoreSettings turn{ScoreGoal::tight_turn, {}};
+  TrialResult wide = trial(60.0, 0.5, 0.04, true), tight = wide, fall = trial(50.0, 0.5, 0.04);
+  wide.turn_radius_m = 1.2;
+  tight.turn_radius_m = 0.6;
+  fall.turn_radius_m = 0.3;
+  EXPECT_GT(gain_score(tight, condition(), turn), gain_score(wide, condition(), turn));
+  EXPECT_GT(gain_score(wide, condition(), turn), gain_score(fall, condition(), turn));
+  EXPECT_EQ(score_parts(fall, condition(), turn).turn, 0.0);
+  TrialResult straight = wide;
+  straight.turn_radius_m = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_GT(gain_score(wide, condition(), turn), gain_score(straight, condition(), turn));
+}
+
+TEST(GainObjective, SearchSpaceParsing) {
+  const ParameterSpace s = parse_search_space("B_ankle:0.001:3:log,B_knee:10:1000:log,speed:0.8:1.3");
+  ASSERT_EQ(s.size(), 3u);
+  EXPECT_EQ(s.dimensions()[0].scale, Scale::log);
+  EXPECT_EQ(s.dimensions()[2].scale, Scale::linear);
+  EXPECT_DOUBLE_EQ(s.dimensions()[1].upper, 1000.0);
+  EXPECT_EQ(parse_search_space("alpha_plus_beta_rad:0.02:0.8").size(), 1u);
+  auto message = [](const std::string& text) {
+    try {
+      parse_search_space(text);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  EXPECT_NE(message("B_ankle:0.001").find("'B_ankle:0.001'"), std::string::npos);
+  EXPECT_NE(message("B_ankle:0.001:3,B_fake:1:2").find("B_fake"), std::string::npos);
+  EXPECT_NE(message("B_ankle:0:3:log").find("log"), std::string::npos);
+  EXPECT_NE(message("B_ankle:3:1").find("below"), std::string::npos);
+  EXPECT_NE(message("B_ankle:0.1:50").find("allowed range"), std::string::npos);  // spec max 10
+  EXPECT_NE(message("B_ankle:0.1:1,B_ankle:0.2:2").find("twice"), std::string::npos);
+  EXPECT_NE(message("B_ankle:0.1:1:cubic").find("cubic"), std::string::npos);
+  EXPECT_NE(message("slope_deg:0:5").find("slope_deg"), std::string::npos);  // a condition, not searchable
+  EXPECT_NE(message("").find("empty"), std::string::npos);
+}
+
+TEST(GainObjective, ConditionProductOrder) {
+  const auto rows = condition_product({{"speed", {1.2, 1.25}}, {"slope_deg", {}}, {"start_phase_rad", {0.0, 1.0}}});
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[1].at("speed"), 1.2);
+  EXPECT_EQ(rows[1].at("start_phase_rad"), 1.0);
+  EXPECT_EQ(rows[2].at("speed"), 1.25);
+  EXPECT_FALSE(rows[0].contains("slope_deg"));
+  EXPECT_EQ(condition_product({}).size(), 1u);
+}
+
+TEST(GainObjective, TrialObjectiveRunsAndScoresARealTrial) {
+  TrialContext ctx{load_gait(default_gait_path()), default_trial_options()};
+  TrialSetup base;
+  base.condition.speed = 1.0;
+  base.condition.duration_s = 1.0;
+  const EvaluateFn f = make_trial_objective(base, ScoreSettings{}, ctx);
+  ParamRow row;
+  row.values = {{"B_ankle", 0.1}, {"ankle", 1.0}};
+  const Evaluation e = f(row, 0);
+  EXPECT_EQ(e.status, "ok");  // the open-loop gait stands the first second
+  EXPECT_GT(e.score, 1.0);
+  EXPECT_DOUBLE_EQ(e.detail.at("walk_time_s").get<double>(), 1.0);
+  ParamRow bad;
+  bad.values = {{"no_such_gain", 1.0}};
+  EXPECT_THROW(f(bad, 1), std::invalid_argument);
+}
+
+TEST(GainObjective, GainSearchIsDeterministicAcrossThreadCounts) {
+  TrialContext ctx{load_gait(default_gait_path()), default_trial_options()};
+  GainSearchSpec spec;
+  spec.base.gains.ankle_on = spec.base.gains.knee_on = true;
+  spec.base.condition.speed = 1.2;
+  spec.conditions = condition_product({{"start_phase_rad", {0.0, 1.0}}});
+  spec.space = parse_search_space("B_ankle:0.01:3:log,B_knee:10:1000:log");
+  spec.search_duration_s = 3.0;
+  spec.final_duration_s = 3.5;
+  spec.finalists = 2;
+  spec.check_phases_rad = {0.5, 2.5};
+  spec.optimizer.budget = 6;
+  spec.optimizer.seed = 3;
+  spec.optimizer.threads = 1;
+  const GainSearchOutcome a = run_gain_search(spec, ctx);
+  spec.optimizer.threads = 2;
+  const GainSearchOutcome b = run_gain_search(spec, ctx);
+  ASSERT_EQ(a.optimization.history.size(), b.optimization.history.size());
+  EXPECT_LE(a.optimization.evaluations, 6u);
+  EXPECT_EQ(history_json(a.optimization).dump(), history_json(b.optimization).dump());
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_EQ(a.best_final_score, b.best_final_score);
+  EXPECT_EQ(a.finalists.size(), 2u);
+  EXPECT_NE(a.finalists[0].params, a.finalists[1].params);
+  // The two conditions differ only in start phase: one set of check phases, held by the first.
+  EXPECT_EQ(a.phase_trial_count, 2u);
+  ASSERT_EQ(a.per_condition.size(), 2u);
+  EXPECT_EQ(a.per_condition[0].phase_trials.size(), 2u);
+  EXPECT_TRUE(a.per_condition[1].phase_trials.empty());
+  EXPECT_DOUBLE_EQ(a.per_condition[1].resolved.start_phase_rad, 1.0);
+  EXPECT_DOUBLE_EQ(a.per_condition[0].resolved.duration_s, 3.5);
+  spec.space.check_row(a.best);
+  // A name both searched and set by a condition is refused.
+  spec.conditions = condition_product({{"speed", {1.2}}});
+  spec.space = parse_search_space("speed:1:1.3");
+  EXPECT_THROW(run_gain_search(spec, ctx), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace walker
