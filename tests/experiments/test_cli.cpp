@@ -1,6 +1,8 @@
 // The walker command line: exit codes 0 / 1 / 2 and messages that name the culprit.
 #include <gtest/gtest.h>
 
+#include "tests/experiments/walker_process.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -10,20 +12,8 @@
 
 namespace {
 
-struct Outcome {
-  int code;
-  std::string output;  // stdout and stderr
-};
-
-Outcome walker(const std::string& args) {
-  const std::string cmd = std::string(WALKER_BINARY) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using walker::testing::Outcome;
+using walker::testing::run_walker;
 
 std::string temp_file(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / ("walker_cli_" + name);
@@ -34,74 +24,74 @@ std::string temp_file(const std::string& name, const std::string& text) {
 }  // namespace
 
 TEST(Cli, HelpAndUnknownCommand) {
-  EXPECT_EQ(walker("--help").code, 0);
-  const Outcome o = walker("fly");
+  EXPECT_EQ(run_walker("--help").code, 0);
+  const Outcome o = run_walker("fly");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("unknown command 'fly'"), std::string::npos);
 }
 
 TEST(Cli, EverySubcommandHasHelpWithUnits) {
   for (const char* c : {"reproduce", "run", "learn", "stand", "replay", "physics-study", "bench"}) {
-    const Outcome o = walker(std::string(c) + " --help");
+    const Outcome o = run_walker(std::string(c) + " --help");
     EXPECT_EQ(o.code, 0) << c;
     EXPECT_NE(o.output.find("usage: walker"), std::string::npos) << c;
   }
-  const Outcome run = walker("run --help");
+  const Outcome run = run_walker("run --help");
   EXPECT_NE(run.output.find("--slope_deg [deg]"), std::string::npos);
   EXPECT_NE(run.output.find("--B_ankle"), std::string::npos);
 }
 
 TEST(Cli, BadOptionsAreUsageErrors) {
-  Outcome o = walker("stand --bogus 1");
+  Outcome o = run_walker("stand --bogus 1");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("--bogus"), std::string::npos);
-  o = walker("stand --seconds abc");
+  o = run_walker("stand --seconds abc");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("--seconds"), std::string::npos);
-  o = walker("run --B_ankle nan");
+  o = run_walker("run --B_ankle nan");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("--B_ankle"), std::string::npos);
-  o = walker("run --slope_deg 90");
+  o = run_walker("run --slope_deg 90");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("outside"), std::string::npos);
 }
 
 TEST(Cli, ConfigErrorsNameFileAndKey) {
-  Outcome o = walker("run --config /nonexistent/run.json");
+  Outcome o = run_walker("run --config /nonexistent/run.json");
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("/nonexistent/run.json"), std::string::npos);
   const std::string bad = temp_file("bad.json", R"({"gains": {"B_knee": 300, "B_kneee": 1}})");
-  o = walker("run --config " + bad);
+  o = run_walker("run --config " + bad);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("gains.B_kneee"), std::string::npos) << o.output;
   const std::string range = temp_file("range.json", R"({"condition": {"speed": -3}})");
-  o = walker("run --config " + range);
+  o = run_walker("run --config " + range);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("condition.speed"), std::string::npos) << o.output;
   const std::string type = temp_file("type.json", R"({"reflexes": {"knee": "yes"}})");
-  o = walker("run --config " + type);
+  o = run_walker("run --config " + type);
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("reflexes.knee"), std::string::npos) << o.output;
 }
 
 TEST(Cli, MissingGaitFileIsAFailedRun) {
-  const Outcome o = walker("run --gait /nonexistent/gait.json --duration_s 0.1");
+  const Outcome o = run_walker("run --gait /nonexistent/gait.json --duration_s 0.1");
   EXPECT_NE(o.code, 0);
   EXPECT_NE(o.output.find("/nonexistent/gait.json"), std::string::npos);
 }
 
 TEST(Cli, StandAndShortRunSucceed) {
-  Outcome o = walker("stand --seconds 0.5 --json");
+  Outcome o = run_walker("stand --seconds 0.5 --json");
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("\"sum_force_N\""), std::string::npos);
-  o = walker("run --duration_s 0.5 --json");
+  o = run_walker("run --duration_s 0.5 --json");
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("\"walk_time_s\""), std::string::npos);
 }
 
 TEST(Cli, BenchQuickSmoke) {
   if (!std::filesystem::exists(WALKER_REFERENCE_DIR "/hoap2_walk.csv")) GTEST_SKIP() << "no walk CSV beside the checkout";
-  const Outcome o = walker("bench --quick");
+  const Outcome o = run_walker("bench --quick");
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("bit-identical"), std::string::npos) << o.output;
 }

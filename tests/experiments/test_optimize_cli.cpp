@@ -3,6 +3,8 @@
 // versions of the two studies write their files; the report section reads them.
 #include <gtest/gtest.h>
 
+#include "tests/experiments/walker_process.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -18,19 +20,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int code;
-  std::string output;
-};
-
-Outcome run_walker(const std::string& args) {
-  FILE* p = popen((std::string(WALKER_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using walker::testing::Outcome;
+using walker::testing::run_walker;
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("walker_optimize_cli_" + name);

@@ -2,6 +2,8 @@
 // must not change a single bit of the results.
 #include <gtest/gtest.h>
 
+#include "tests/experiments/walker_process.hpp"
+
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -15,19 +17,8 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct Outcome {
-  int code;
-  std::string output;
-};
-
-Outcome walker(const std::string& args) {
-  FILE* p = popen((std::string(WALKER_BINARY) + " " + args + " 2>&1").c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int status = pclose(p);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
-}
+using walker::testing::Outcome;
+using walker::testing::run_walker;
 
 nlohmann::json rows_of(const fs::path& file) {
   std::ifstream in(file);
@@ -46,7 +37,7 @@ fs::path fresh_dir(const std::string& name) {
 
 TEST(Reproduce, QuickRunWritesTablesAndReport) {
   const fs::path out = fresh_dir("all");
-  const Outcome o = walker("reproduce --quick --no_figures --out " + out.string());
+  const Outcome o = run_walker("reproduce --quick --no_figures --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.output;
   EXPECT_TRUE(fs::exists(out / "REPORT.md"));
   EXPECT_FALSE(fs::exists(out / "reproduce.checkpoint.jsonl"));
@@ -60,8 +51,8 @@ TEST(Reproduce, QuickRunWritesTablesAndReport) {
 
 TEST(Reproduce, OneAndTwoThreadsGiveIdenticalResults) {
   const fs::path a = fresh_dir("t1"), b = fresh_dir("t2");
-  ASSERT_EQ(walker("reproduce --quick --no_figures --threads 1 --only " + kTables + " --out " + a.string()).code, 0);
-  ASSERT_EQ(walker("reproduce --quick --no_figures --threads 2 --only " + kTables + " --out " + b.string()).code, 0);
+  ASSERT_EQ(run_walker("reproduce --quick --no_figures --threads 1 --only " + kTables + " --out " + a.string()).code, 0);
+  ASSERT_EQ(run_walker("reproduce --quick --no_figures --threads 2 --only " + kTables + " --out " + b.string()).code, 0);
   for (const auto& entry : fs::directory_iterator(a)) {
     if (entry.path().extension() != ".json") continue;
     EXPECT_EQ(rows_of(entry.path()).dump(), rows_of(b / entry.path().filename()).dump()) << entry.path().filename();
@@ -70,17 +61,17 @@ TEST(Reproduce, OneAndTwoThreadsGiveIdenticalResults) {
 
 TEST(Reproduce, ResumeRedoesNothing) {
   const fs::path d = fresh_dir("resume");
-  Outcome first = walker("reproduce --quick --no_figures --keep_checkpoint --only " + kTables + " --out " + d.string());
+  Outcome first = run_walker("reproduce --quick --no_figures --keep_checkpoint --only " + kTables + " --out " + d.string());
   ASSERT_EQ(first.code, 0) << first.output;
   const std::string before = rows_of(d / "turning.json").dump();
-  const Outcome again = walker("reproduce --quick --no_figures --resume --only " + kTables + " --out " + d.string());
+  const Outcome again = run_walker("reproduce --quick --no_figures --resume --only " + kTables + " --out " + d.string());
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("ran 0 trials"), std::string::npos) << again.output;
   EXPECT_EQ(before, rows_of(d / "turning.json").dump());
 }
 
 TEST(Reproduce, UnknownTableIsAUsageError) {
-  const Outcome o = walker("reproduce --quick --only no_such_table --out " + fresh_dir("bad").string());
+  const Outcome o = run_walker("reproduce --quick --only no_such_table --out " + fresh_dir("bad").string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("no_such_table"), std::string::npos);
 }
@@ -88,7 +79,7 @@ TEST(Reproduce, UnknownTableIsAUsageError) {
 TEST(Reproduce, PhysicsStudySmoke) {
   if (!fs::exists(WALKER_REFERENCE_DIR "/hoap2_walk.csv")) GTEST_SKIP() << "no walk CSV beside the checkout";
   const fs::path d = fresh_dir("study");
-  const Outcome o = walker("physics-study --quick --out " + (d / "study.json").string());
+  const Outcome o = run_walker("physics-study --quick --out " + (d / "study.json").string());
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_TRUE(fs::exists(d / "study.json"));
 }
