@@ -175,10 +175,10 @@ EvaluateFn make_trial_objective(TrialSetup base, ScoreSettings score, TrialConte
     e.score = gain_score(r, s.condition, score);
     e.status = r.status == TrialStatus::walking ? "ok" : to_string(r.status);
     nlohmann::json d;
-    put_score(d, "walk_time_s", r.walk_time_s);
-    put_score(d, "distance_m", r.distance_m);
-    put_score(d, "tilt_rms_rad", std::hypot(r.tilt_roll_rms_rad, r.tilt_pitch_rms_rad));
-    put_score(d, "turn_radius_m", r.turn_radius_m);
+    put_number(d, "walk_time_s", r.walk_time_s);
+    put_number(d, "distance_m", r.distance_m);
+    put_number(d, "tilt_rms_rad", std::hypot(r.tilt_roll_rms_rad, r.tilt_pitch_rms_rad));
+    put_number(d, "turn_radius_m", r.turn_radius_m);
     d["fall_cause"] = r.fall_cause;
     e.detail = std::move(d);
     return e;

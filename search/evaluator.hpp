@@ -10,6 +10,7 @@
 #include <nlohmann/json.hpp>
 
 #include "search/parameter_space.hpp"
+#include "search/result_table.hpp"
 
 namespace walker {
 
@@ -17,7 +18,7 @@ struct Evaluation {
   // Higher is better (the optimiser maximises). NaN when there is no score.
   double score = std::numeric_limits<double>::quiet_NaN();
   // Anything worth keeping per row (walk time, distance, fall reason...). Keep
-  // numbers finite (JSON has no NaN/inf; see put_score below).
+  // numbers finite (JSON has no NaN/inf; see put_number in search/result_table.hpp).
   nlohmann::json detail;
   // "ok" for a normal result. Other statuses are allowed for normal domain
   // outcomes that still carry a valid score (e.g. "fell"). "error: <what>" marks
@@ -32,37 +33,17 @@ inline bool is_error(const Evaluation& e) { return is_error(e.status); }
 inline bool is_usable(double score, const std::string& status) { return !is_error(status) && std::isfinite(score); }
 inline bool is_usable(const Evaluation& e) { return is_usable(e.score, e.status); }
 
-// JSON has no NaN or infinity. Same convention as search/result_table.hpp: a
-// non-finite score is written as null plus "score_status": "nan" | "inf" | "-inf".
-inline void put_score(nlohmann::json& obj, const std::string& key, double v) {
-  if (std::isfinite(v)) {
-    obj[key] = v;
-    return;
-  }
-  obj[key] = nullptr;
-  obj[key + "_status"] = std::isnan(v) ? "nan" : (v > 0 ? "inf" : "-inf");
-}
-
-inline double get_score(const nlohmann::json& obj, const std::string& key) {
-  const nlohmann::json& v = obj.at(key);
-  if (!v.is_null()) return v.get<double>();
-  const std::string s = obj.at(key + "_status").get<std::string>();
-  if (s == "inf") return std::numeric_limits<double>::infinity();
-  if (s == "-inf") return -std::numeric_limits<double>::infinity();
-  return std::numeric_limits<double>::quiet_NaN();
-}
-
 // {"score": .., "status": .., "detail": ..} and back (throws nlohmann::json
 // exceptions on a malformed object).
 inline nlohmann::json to_json(const Evaluation& e) {
   nlohmann::json j = {{"status", e.status}, {"detail", e.detail}};
-  put_score(j, "score", e.score);
+  put_number(j, "score", e.score);
   return j;
 }
 
 inline Evaluation evaluation_from_json(const nlohmann::json& j) {
   Evaluation e;
-  e.score = get_score(j, "score");
+  e.score = get_number(j, "score");
   e.status = j.at("status").get<std::string>();
   e.detail = j.value("detail", nlohmann::json());
   return e;

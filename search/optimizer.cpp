@@ -326,7 +326,7 @@ nlohmann::json to_json(const OptimizationResult& r) {
                         {"params", nlohmann::json::parse(h.params.to_json().dump())},
                         {"status", h.status},
                         {"detail", h.detail}};
-    put_score(e, "score", h.score);
+    put_number(e, "score", h.score);
     history.push_back(std::move(e));
   }
   nlohmann::json out = {{"found", r.found},
@@ -338,7 +338,7 @@ nlohmann::json to_json(const OptimizationResult& r) {
                         {"local_stop_reasons", r.local_stop_reasons},
                         {"wall_time_s", r.wall_time_s},
                         {"history", std::move(history)}};
-  put_score(out, "best_score", r.best_score);
+  put_number(out, "best_score", r.best_score);
   return out;
 }
 

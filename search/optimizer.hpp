@@ -122,7 +122,7 @@ std::vector<std::vector<double>> latin_hypercube(std::size_t n, std::size_t d, s
                                                  std::uint64_t seed);
 
 // Summary and full history, for result tables. Non-finite scores follow the
-// put_score convention (null + "<key>_status"); `detail` is copied as given.
+// put_number convention (null + "<key>_status"); `detail` is copied as given.
 nlohmann::json to_json(const OptimizationResult& result);
 
 }  // namespace walker

@@ -128,20 +128,24 @@ ordered_json number_or_null(double v) { return std::isfinite(v) ? ordered_json(v
 void put_number(ordered_json& row, const std::string& key, double v) { put_number_into(row, key, v); }
 void put_number(nlohmann::json& row, const std::string& key, double v) { put_number_into(row, key, v); }
 
-double get_number(const ordered_json& row, const std::string& key) {
+template <typename Json>
+double get_number_from(const Json& row, const std::string& key) {
   const auto it = row.find(key);
   if (it == row.end()) throw std::runtime_error("no key \"" + key + "\"");
-  if (it->is_number()) return it->get<double>();
+  if (it->is_number()) return it->template get<double>();
   if (!it->is_null()) throw std::runtime_error("\"" + key + "\" is not a number");
   const auto status = row.find(key + "_status");
   if (status == row.end() || !status->is_string())
     throw std::runtime_error("\"" + key + "\" is null without a \"" + key + "_status\"");
-  const std::string s = status->get<std::string>();
+  const std::string s = status->template get<std::string>();
   if (s == "nan") return std::numeric_limits<double>::quiet_NaN();
   if (s == "inf") return std::numeric_limits<double>::infinity();
   if (s == "-inf") return -std::numeric_limits<double>::infinity();
   throw std::runtime_error("\"" + key + "_status\" is \"" + s + "\", not nan, inf or -inf");
 }
+
+double get_number(const ordered_json& row, const std::string& key) { return get_number_from(row, key); }
+double get_number(const nlohmann::json& row, const std::string& key) { return get_number_from(row, key); }
 
 // --- files
 

@@ -72,6 +72,7 @@ void put_number(nlohmann::json& row, const std::string& key, double v);
 // Throws std::runtime_error when the key is missing, not a number, or null
 // without a status.
 double get_number(const nlohmann::ordered_json& row, const std::string& key);
+double get_number(const nlohmann::json& row, const std::string& key);
 
 // Writes text to `path` atomically: to "<path>.tmp.<pid>.<n>" in the same
 // directory, flushed to disk (fsync), then renamed over `path`. Readers and a
