@@ -68,8 +68,9 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
   ParallelOptions popt;
   popt.threads = options.threads;
   if (writer || options.progress) {
+    // Captured by value: the callback runs after this block has ended.
     const std::size_t resumed = out.resumed;
-    popt.on_result = [&](std::size_t index, const Evaluation& e, std::size_t done, std::size_t) {
+    popt.on_result = [&, resumed](std::size_t index, const Evaluation& e, std::size_t done, std::size_t) {
       // Serialised by parallel_evaluate. Checkpoint first: a progress callback
       // that throws must not lose a finished row.
       if (writer) writer->append(index, rows[index], e);
