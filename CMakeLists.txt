@@ -33,9 +33,9 @@ if(NOT WALKER_GIT_COMMIT)
 endif()
 configure_file(core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/core/build_info.hpp @ONLY)
 
-# Default data locations: the read-only reference folder beside the checkout,
-# and the committed learned gait.
-set(WALKER_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "thesis reference folder")
+# The binary finds its data at run time (core/data_paths.hpp); only the tests are told where
+# the checkout and the reference folder are.
+set(WALKER_REFERENCE_DIR "${CMAKE_SOURCE_DIR}/../shared/reference" CACHE PATH "thesis reference folder (tests)")
 set(WALKER_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 
 # A library whose folder holds no source yet still gets a target.
@@ -54,8 +54,6 @@ walker_sources(CORE_SOURCES core)
 add_library(walker_core STATIC ${CORE_SOURCES})
 target_include_directories(walker_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(walker_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
-target_compile_definitions(walker_core PUBLIC
-  WALKER_REFERENCE_DIR="${WALKER_REFERENCE_DIR}" WALKER_SOURCE_DIR="${WALKER_SOURCE_DIR}")
 
 walker_sources(SIM_SOURCES sim)
 add_library(walker_sim STATIC ${SIM_SOURCES})
@@ -72,6 +70,12 @@ target_link_libraries(walker_experiments PUBLIC walker_search)
 add_executable(walker experiments/main.cpp)
 target_link_libraries(walker PRIVATE walker_experiments)
 
+# cmake --install: the binary, and its data under share/walker (core/data_paths.hpp).
+include(GNUInstallDirs)
+install(TARGETS walker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY core/data DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/core)
+install(DIRECTORY experiments/specs experiments/reference DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/experiments)
+
 # --- Tests: one GoogleTest executable per tests/<lib>/test_*.cpp file.
 enable_testing()
 include(GoogleTest)
@@ -86,11 +90,14 @@ foreach(lib core sim search experiments)
     else()
       target_link_libraries(${target} PRIVATE walker_${lib} GTest::gtest_main)
     endif()
+    target_compile_definitions(${target} PRIVATE
+      WALKER_REFERENCE_DIR="${WALKER_REFERENCE_DIR}" WALKER_SOURCE_DIR="${WALKER_SOURCE_DIR}")
     if(lib STREQUAL "experiments")
       # CLI tests run the real binary.
       target_compile_definitions(${target} PRIVATE WALKER_BINARY="$<TARGET_FILE:walker>")
       add_dependencies(${target} walker)
     endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+      ENVIRONMENT "WALKER_DATA_DIR=${CMAKE_SOURCE_DIR}")
   endforeach()
 endforeach()

@@ -197,6 +197,10 @@ void ConfigReader::fail(const std::string& key, const std::string& message) cons
 
 bool ConfigReader::has(const std::string& key) const { return node_->contains(key); }
 
+void ConfigReader::allow(const std::vector<std::string>& keys) {
+  for (const auto& k : keys) usage_->asked[path_].insert(k);
+}
+
 void ConfigReader::require(const std::string& key) const {
   if (!has(key)) fail(key, "missing required key");
 }

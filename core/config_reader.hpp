@@ -52,6 +52,9 @@ class ConfigReader {
   ConfigReader(nlohmann::json doc, std::string file);
 
   bool has(const std::string& key) const;
+  // Declares keys that may appear here without reading them now, so that finish() accepts
+  // them and lists them among the expected keys of an unknown one.
+  void allow(const std::vector<std::string>& keys);
   // Throws "missing required key" unless the key is present.
   void require(const std::string& key) const;
 

@@ -1,5 +1,7 @@
 #include "core/gait_file.hpp"
 
+#include "core/data_paths.hpp"
+
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -76,7 +78,7 @@ class Reader {
 
 }  // namespace
 
-std::string default_gait_path() { return std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json"; }
+std::string default_gait_path() { return "core/data/hoap2_gait.json"; }
 
 double DofGait::angle_at_phase_rad(double clock_phase_rad) const {
   double angle = offset_rad;
@@ -212,6 +214,10 @@ LearnedGait read_gait_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   return gait_from_json_text(text.str(), path);
+}
+
+std::shared_ptr<const LearnedGait> load_gait(const std::string& path) {
+  return std::make_shared<const LearnedGait>(read_gait_file(resolve_data_path(path)));
 }
 
 }  // namespace walker

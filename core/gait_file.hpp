@@ -8,6 +8,7 @@
 //   theta_i    = (frequency_i / frequency_0) theta_0 + phase_i  harmonic vs fundamental (eq. 9-10)
 // with Psi the clock phase of the stride (0 = upward mid-crossing of the right hip
 // roll, rleg_joint_2) and wrap() into [0, 2 pi). Oscillator 0 has the lowest frequency.
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,7 +17,7 @@
 
 namespace walker {
 
-// std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json", the committed gait.
+// "core/data/hoap2_gait.json", the committed gait, relative to the data root (core/data_paths.hpp).
 std::string default_gait_path();
 
 struct OscillatorGait {
@@ -65,5 +66,8 @@ LearnedGait gait_from_json_text(const std::string& text, const std::string& sour
 
 void write_gait_file(const LearnedGait& gait, const std::string& path);  // throws on I/O error
 LearnedGait read_gait_file(const std::string& path);                     // throws std::runtime_error
+// The same, shared read-only by every trial of a run; a relative path is resolved by
+// resolve_data_path (core/data_paths.hpp).
+std::shared_ptr<const LearnedGait> load_gait(const std::string& path);
 
 }  // namespace walker

@@ -19,7 +19,15 @@
 // while the sense above walked the whole minute at 0.3 rad/rad (for k_G from -0.5 to 2 per rad, in the sense above).
 // Gains in SI: k_G = kScaleHipG x B1 (1/rad), k_ankle = kScaleHipAnkle x B2 (rad/rad).
 
+#include "core/reflex.hpp"
+
 namespace walker {
+
+// What alpha of eq. 22 is, setting hip_signal: "tilt" (default), the torso's roll w.r.t. gravity
+// in rad ("the value measured by the gyroscope (in radians)"; the thesis's gyroscope "measures
+// the tilt of the body", 2.5), or "rate", the gyro's roll rate in rad/s. Both + = leaning right.
+enum class TiltSignal { tilt, rate };
+double roll_signal(TiltSignal s, const SensorFrame& frame);
 
 struct HipReflexOutput {
   double hip2_radius_input_G = 0.0;  // dimensionless, added to the hip2 limit-cycle radius
@@ -27,5 +35,18 @@ struct HipReflexOutput {
 };
 
 HipReflexOutput hip_reflex(double k_G_per_rad, double k_ankle_rad_per_rad, double tilt_roll_rad);
+
+class HipReflex : public Reflex {
+ public:
+  HipReflex(TiltSignal signal, double k_G, double k_ankle) : signal_(signal), k_G_(k_G), k_ankle_(k_ankle) {}
+  void step(const ReflexInput& in, ReflexOutput& out) override;
+
+ private:
+  TiltSignal signal_;
+  double k_G_, k_ankle_;
+};
+
+// The declaration: switch "hip", hip_signal, gains B1, B2 (unit: the shared scale_gyro).
+ReflexDecl hip_reflex_decl();
 
 }  // namespace walker

@@ -5,6 +5,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/reflex_scales.hpp"
+
 namespace walker {
 
 namespace {
@@ -58,6 +60,48 @@ std::array<double, 2> KneeReflex::step(const SupportState& support) {
     if (active_[i]) beta[i] = knee_profile_rad(profile_, support.t_s - t0_s_[i]);
   }
   return beta;
+}
+
+void KneeReflex::step(const ReflexInput& in, ReflexOutput& out) {
+  const auto beta = step(in.support);
+  out.beta_rad[index(Dof::l_knee)] += beta[foot_index(Side::left)];
+  out.beta_rad[index(Dof::r_knee)] += beta[foot_index(Side::right)];
+}
+
+ReflexDecl knee_reflex_decl() {
+  ReflexDecl d;
+  d.name = "knee";
+  d.summary = "knee flexion reflex of the landing leg at the start of single support (3.4, eq. 18/20/21)";
+  d.settings = {
+      Setting::choice("knee_variant", {"eq18", "eq20", "eq21"}, 1,
+                      "eq. 18 step, eq. 20 ramp (the thesis's choice), eq. 21 sigmoid")
+          .in("variants"),
+      Setting::number("B_knee_rate", "thesis", 10.0, 0.0, 50.0,
+                      "eq. 20 flexion rate B (thesis 10), x scale_knee_rate -> rad/s; plateau = rate x delta")
+          .in("gains"),
+      Setting::number("delta_knee_s", "s", 0.1, 0.001, 1.0, "eq. 20/21 ramp time delta (thesis 0.1 s)").in("gains"),
+      Setting::number("B_knee", "ms", 300.0, 0.0, 2000.0, "reflex duration eps (duration_ms of 3.4, B_Knee of 4.1)")
+          .in("gains"),
+      Setting::number("k_knee", "1/s", 50.0, 1.0, 1000.0, "eq. 21 steepness k; k x delta >> 1 so beta(t0) ~ 0")
+          .in("gains")
+          .when("knee_variant", {"eq21"}),
+      Setting::number("scale_knee_rate", "rad/s per unit", kScaleKneeRate, kScaleKneeRateMin, kScaleKneeRateMax,
+                      "knee rate B -> rad/s (a calibration, core/reflex_scales.hpp)")
+          .in("scales")
+          .rests_on("we have found a solution that seemed to provide good results: bending the knees while landing "
+                    "(3.4), with B = 10 and delta = 0.1"),
+  };
+  for (Setting& s : d.settings) s.of("knee");
+  d.make = [](const SettingValues& v) {
+    KneeProfile p;
+    p.variant = static_cast<KneeVariant>(static_cast<int>(v.value("knee_variant")));
+    p.rate_rad_s = v.number("scale_knee_rate") * v.number("B_knee_rate");
+    p.delta_s = v.number("delta_knee_s");
+    p.duration_s = kKneeDurationSecondsPerMs * v.number("B_knee");
+    p.k_per_s = v.number("k_knee");
+    return std::make_unique<KneeReflex>(p);
+  };
+  return d;
 }
 
 const char* to_string(KneeVariant v) {

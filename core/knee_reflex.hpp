@@ -16,6 +16,7 @@
 // 0.1 s), duration_s = eps = B_knee [ms] x 1e-3.
 #include <array>
 
+#include "core/reflex.hpp"
 #include "core/support_phase.hpp"
 
 namespace walker {
@@ -41,11 +42,12 @@ double knee_profile_end_s(const KneeProfile& p);
 // (support.landed_last(f)), so a brushing touch of the swing foot that ends in single support on
 // the old stance foot does not fire. A trigger while f's profile is still running is ignored (a
 // restart would jump beta); the profile runs to its end, then f can fire again.
-class KneeReflex {
+class KneeReflex : public Reflex {
  public:
   explicit KneeReflex(const KneeProfile& profile) : profile_(profile) {}
   // beta for [left knee, right knee], rad.
   std::array<double, 2> step(const SupportState& support);
+  void step(const ReflexInput& in, ReflexOutput& out) override;
   bool active(Side s) const { return active_[foot_index(s)]; }
   double t0_s(Side s) const { return t0_s_[foot_index(s)]; }
   void reset();
@@ -55,6 +57,10 @@ class KneeReflex {
   std::array<bool, 2> active_{};
   std::array<double, 2> t0_s_{kNever_s, kNever_s};
 };
+
+// The declaration: switch "knee", knee_variant, gains B_knee_rate, delta_knee_s, B_knee, k_knee,
+// scale scale_knee_rate.
+ReflexDecl knee_reflex_decl();
 
 const char* to_string(KneeVariant v);
 // "eq18" | "eq20" | "eq21"; throws std::invalid_argument otherwise.

@@ -26,6 +26,7 @@
 #include <optional>
 
 #include "core/derivative_reflex.hpp"
+#include "core/reflex.hpp"
 #include "core/sensor_frame.hpp"
 
 namespace walker {
@@ -38,13 +39,14 @@ std::optional<double> sagittal_support_point_x_m(const SensorFrame& frame);
 // Signal c of the chosen reading (nullopt for (a) in flight).
 std::optional<double> sagittal_signal(SagittalSignal signal, const SensorFrame& frame);
 
-class SagittalReflex {
+class SagittalReflex : public Reflex {
  public:
   // CoM reading: d(beta) = +k dc; CoP reading: d(beta) = -k dc (see above).
   SagittalReflex(SagittalSignal signal, double k_si)
       : signal_(signal), integrator_(signal == SagittalSignal::com_over_support_m ? k_si : -k_si) {}
   // beta for l_ankle1 and r_ankle1 alike, rad.
   double step(const SensorFrame& frame);
+  void step(const ReflexInput& in, ReflexOutput& out) override;
   double beta_rad() const { return integrator_.beta_rad(); }
   void reset() { integrator_.reset(); }
 
@@ -52,6 +54,9 @@ class SagittalReflex {
   SagittalSignal signal_;
   DerivativeReflex integrator_;  // eq. 25
 };
+
+// The declaration: switch "sagittal", sagittal_signal, gain B_ankle_bis.
+ReflexDecl sagittal_reflex_decl();
 
 const char* to_string(SagittalSignal s);
 // "com" | "cop"; throws std::invalid_argument otherwise.

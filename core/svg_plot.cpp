@@ -51,37 +51,71 @@ std::vector<double> nice_ticks(double lo, double hi, int target, int& decimals) 
 }
 
 // One plot into a <g> at (ox, oy) of size w x h.
+// Log-axis ticks: 1, 2 and 5 x 10^k within [lo, hi] (lo > 0), or just the decades when wide.
+std::vector<double> log_ticks(double lo, double hi) {
+  std::vector<double> t;
+  const bool wide = std::log10(hi / lo) > 3.0;
+  for (int k = static_cast<int>(std::floor(std::log10(lo))); k <= static_cast<int>(std::ceil(std::log10(hi))); ++k)
+    for (double m : wide ? std::vector<double>{1.0} : std::vector<double>{1.0, 2.0, 5.0}) {
+      const double v = m * std::pow(10.0, k);
+      if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) t.push_back(v);
+    }
+  return t;
+}
+
+std::string tick_text(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
+}
+
 void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy, double w, double h) {
-  const double left = 62, right = 14, top = p.title.empty() ? 12 : 30, bottom = 46;
+  int entries = 0;
+  for (const PlotSeries& s : p.series) entries += s.label.empty() ? 0 : 1;
+  const int legend_rows = p.legend_below ? (entries + 2) / 3 : 0;
+  const double left = 62, right = 14, top = (p.title.empty() ? 12 : 30) + (p.note.empty() ? 0 : 16);
+  const double bottom = 46 + 16.0 * legend_rows;
   const double pw = w - left - right, ph = h - top - bottom;
 
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   for (const PlotSeries& s : p.series) {
-    for (double v : s.x) xmin = std::min(xmin, v), xmax = std::max(xmax, v);
+    for (double v : s.x)
+      if (!p.log_x || v > 0) xmin = std::min(xmin, v), xmax = std::max(xmax, v);
     for (double v : s.y) ymin = std::min(ymin, v), ymax = std::max(ymax, v);
   }
   if (!(xmin <= xmax)) xmin = 0, xmax = 1;
   if (!(ymin <= ymax)) ymin = 0, ymax = 1;
-  if (xmax - xmin < 1e-12) xmin -= 0.5, xmax += 0.5;
+  if (p.log_x) {
+    if (!(xmin > 0)) xmin = 1, xmax = 10;
+    if (xmax / xmin < 1.0 + 1e-9) xmin /= 2, xmax *= 2;
+    xmin /= 1.15, xmax *= 1.15;  // room for the end markers
+  } else if (xmax - xmin < 1e-12) {
+    xmin -= 0.5, xmax += 0.5;
+  }
   const double ypad = std::max(0.05 * (ymax - ymin), 1e-3);
   ymin -= ypad, ymax += ypad;
   int xdec = 0, ydec = 0;
-  const std::vector<double> xt = nice_ticks(xmin, xmax, 6, xdec);
+  const std::vector<double> xt = p.log_x ? log_ticks(xmin, xmax) : nice_ticks(xmin, xmax, 6, xdec);
   const std::vector<double> yt = nice_ticks(ymin, ymax, 5, ydec);
-  auto X = [&](double v) { return left + (v - xmin) / (xmax - xmin) * pw; };
+  auto X = [&](double v) {
+    return p.log_x ? left + std::log(v / xmin) / std::log(xmax / xmin) * pw : left + (v - xmin) / (xmax - xmin) * pw;
+  };
   auto Y = [&](double v) { return top + (ymax - v) / (ymax - ymin) * ph; };
 
   o << "<g transform=\"translate(" << num(ox) << "," << num(oy) << ")\" font-family=\"sans-serif\">\n";
   if (!p.title.empty())
     o << "<text x=\"" << num(left + pw / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">"
       << escape(p.title) << "</text>\n";
+  if (!p.note.empty())
+    o << "<text x=\"" << num(left + pw / 2) << "\" y=\"" << num(top - 6) << "\" text-anchor=\"middle\" font-size=\"12\" "
+      << "fill=\"#b22222\">" << escape(p.note) << "</text>\n";
   o << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(pw) << "\" height=\"" << num(ph)
     << "\" fill=\"none\" stroke=\"#000\"/>\n";
   for (double t : xt) {
     o << "<line x1=\"" << num(X(t)) << "\" y1=\"" << num(top + ph) << "\" x2=\"" << num(X(t)) << "\" y2=\""
       << num(top + ph + 5) << "\" stroke=\"#000\"/>";
     o << "<text x=\"" << num(X(t)) << "\" y=\"" << num(top + ph + 18) << "\" text-anchor=\"middle\" font-size=\"11\">"
-      << num(t, xdec) << "</text>\n";
+      << (p.log_x ? tick_text(t) : num(t, xdec)) << "</text>\n";
   }
   for (double t : yt) {
     o << "<line x1=\"" << num(left - 5) << "\" y1=\"" << num(Y(t)) << "\" x2=\"" << num(left + pw) << "\" y2=\""
@@ -89,7 +123,7 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
     o << "<text x=\"" << num(left - 8) << "\" y=\"" << num(Y(t) + 4) << "\" text-anchor=\"end\" font-size=\"11\">"
       << num(t, ydec) << "</text>\n";
   }
-  o << "<text x=\"" << num(left + pw / 2) << "\" y=\"" << num(h - 8) << "\" text-anchor=\"middle\" font-size=\"12\">"
+  o << "<text x=\"" << num(left + pw / 2) << "\" y=\"" << num(top + ph + 38) << "\" text-anchor=\"middle\" font-size=\"12\">"
     << escape(p.x_label) << "</text>\n";
   o << "<text transform=\"translate(14," << num(top + ph / 2) << ") rotate(-90)\" text-anchor=\"middle\" "
     << "font-size=\"12\">" << escape(p.y_label) << "</text>\n";
@@ -97,17 +131,52 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
     if (v >= xmin && v <= xmax)
       o << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(top) << "\" x2=\"" << num(X(v)) << "\" y2=\""
         << num(top + ph) << "\" stroke=\"#888\" stroke-dasharray=\"4,3\"/>\n";
+  auto marker = [&](const PlotSeries& s, double x, double y) {
+    if (s.marker == "circle" || s.marker == "ring")
+      o << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"4\" stroke=\"" << escape(s.color)
+        << "\" stroke-width=\"1.5\" fill=\"" << (s.marker == "circle" ? escape(s.color) : std::string("#fff")) << "\"/>";
+    else if (s.marker == "triangle")
+      o << "<polygon points=\"" << num(x) << "," << num(y - 5) << " " << num(x - 4.5) << "," << num(y + 3.5) << " "
+        << num(x + 4.5) << "," << num(y + 3.5) << "\" fill=\"" << escape(s.color) << "\"/>";
+  };
   for (const PlotSeries& s : p.series) {
-    o << "<polyline fill=\"none\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << num(s.width_px, 1) << "\""
-      << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
     const std::size_t n = std::min(s.x.size(), s.y.size());
-    for (std::size_t i = 0; i < n; ++i) o << (i ? " " : "") << num(X(s.x[i])) << "," << num(Y(s.y[i]));
-    o << "\"/>\n";
+    if (s.line) {
+      o << "<polyline fill=\"none\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << num(s.width_px, 1) << "\""
+        << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
+      bool first = true;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (p.log_x && !(s.x[i] > 0)) continue;
+        o << (first ? "" : " ") << num(X(s.x[i])) << "," << num(Y(s.y[i]));
+        first = false;
+      }
+      o << "\"/>\n";
+    }
+    if (!s.marker.empty()) {
+      for (std::size_t i = 0; i < n; ++i)
+        if (!p.log_x || s.x[i] > 0) marker(s, X(s.x[i]), Y(s.y[i]));
+      o << "\n";
+    }
+  }
+  if (p.legend_below) {
+    // Three entries a row, under the x label: nothing drawn over the data.
+    int k = 0;
+    for (const PlotSeries& s : p.series) {
+      if (s.label.empty()) continue;
+      const double lx = left + (k % 3) * (pw / 3), ly = top + ph + 56 + 16.0 * (k / 3);
+      if (s.line)
+        o << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(lx + 22) << "\" y2=\"" << num(ly - 4)
+          << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << num(s.width_px, 1) << "\""
+          << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>";
+      if (!s.marker.empty()) marker(s, lx + 11, ly - 4);
+      o << "<text x=\"" << num(lx + 28) << "\" y=\"" << num(ly) << "\" font-size=\"11\">" << escape(s.label) << "</text>\n";
+      ++k;
+    }
+    o << "</g>\n";
+    return;
   }
   // Legend, top right, on a white box so it stays readable over the lines.
   const double lx = left + pw - 150;
-  int entries = 0;
-  for (const PlotSeries& s : p.series) entries += s.label.empty() ? 0 : 1;
   if (entries > 0)
     o << "<rect x=\"" << num(lx - 6) << "\" y=\"" << num(top + 4) << "\" width=\"150\" height=\""
       << num(15.0 * entries + 6) << "\" fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n";

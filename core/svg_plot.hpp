@@ -16,6 +16,8 @@ struct PlotSeries {
   std::string color = "#1f77b4";
   double width_px = 1.5;
   bool dashed = false;
+  bool line = true;     // false: markers only
+  std::string marker;   // "", "circle" (filled), "ring" (open circle) or "triangle"
 };
 
 struct PlotSpec {
@@ -24,6 +26,9 @@ struct PlotSpec {
   std::string y_label;
   std::vector<PlotSeries> series;
   std::vector<double> vertical_lines_x;  // e.g. step-cycle boundaries (Fig. 3)
+  bool log_x = false;         // logarithmic x axis (every x must be > 0; others are dropped)
+  bool legend_below = false;  // the legend under the axes, never over the data
+  std::string note;           // a line of text under the title (e.g. "every trial fell")
 };
 
 // One plot as a complete SVG document of width x height px.

@@ -14,6 +14,7 @@
 // so a slope present from t = 0 is compensated too. k in SI: kScaleTorsoTilt x B_torso (rad/rad)
 // or kScaleTorsoRate x B_torso (rad per rad/s).
 #include "core/derivative_reflex.hpp"
+#include "core/reflex.hpp"
 #include "core/sensor_frame.hpp"
 
 namespace walker {
@@ -22,10 +23,11 @@ enum class TorsoSignal { tilt_pitch_rad, gyro_pitch_rate_rad_s };
 
 double torso_signal(TorsoSignal signal, const SensorFrame& frame);
 
-class TorsoReflex {
+class TorsoReflex : public Reflex {
  public:
   TorsoReflex(TorsoSignal signal, double k_si) : signal_(signal), integrator_(-k_si) {}
   double step(const SensorFrame& frame);  // beta for Dof::torso, rad
+  void step(const ReflexInput& in, ReflexOutput& out) override { out.beta_rad[index(Dof::torso)] += step(in.frame); }
   double beta_rad() const { return integrator_.beta_rad(); }
   void reset() { integrator_.reset(); }
 
@@ -33,6 +35,9 @@ class TorsoReflex {
   TorsoSignal signal_;
   DerivativeReflex integrator_;  // eq. 26, bending against the lean
 };
+
+// The declaration: switch "torso", torso_signal, gain B_torso (unit: the shared scale_gyro).
+ReflexDecl torso_reflex_decl();
 
 const char* to_string(TorsoSignal s);
 // "tilt" | "rate"; throws std::invalid_argument otherwise.

@@ -13,6 +13,7 @@
 // So alpha, beta > 0 turn the robot RIGHT (the thesis says both "turn right" and "turns left");
 // negate both for a left turn. The turn per stride goes with alpha + beta, the table's parameter.
 #include "core/dof.hpp"
+#include "core/reflex.hpp"
 
 namespace walker {
 
@@ -39,5 +40,17 @@ double turning_u_from_left_hip1_normalized(double left_hip1_normalized);  // -va
 
 // hip3_R in rad (added to the flat hip3 trajectory).
 double turning_hip3_right_rad(double turn_alpha_rad, double turn_beta_rad, double u);
+
+class TurningReflex : public Reflex {
+ public:
+  explicit TurningReflex(const TurnAngles& angles) : angles_(angles) {}
+  void step(const ReflexInput& in, ReflexOutput& out) override;
+
+ private:
+  TurnAngles angles_;
+};
+
+// The declaration: switch "turning", gains alpha_plus_beta_rad and turn_alpha_share.
+ReflexDecl turning_decl();
 
 }  // namespace walker

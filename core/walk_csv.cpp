@@ -1,5 +1,7 @@
 #include "core/walk_csv.hpp"
 
+#include "core/data_paths.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cstdlib>
@@ -8,7 +10,7 @@
 
 namespace walker {
 
-std::string default_walk_csv_path() { return std::string(WALKER_REFERENCE_DIR) + "/hoap2_walk.csv"; }
+std::string default_walk_csv_path() { return reference_dir() + "/hoap2_walk.csv"; }
 
 namespace {
 

@@ -11,7 +11,7 @@
 
 namespace walker {
 
-// std::string(WALKER_REFERENCE_DIR) + "/hoap2_walk.csv"
+// reference_dir() + "/hoap2_walk.csv" (core/data_paths.hpp)
 std::string default_walk_csv_path();
 
 class WalkCsv {

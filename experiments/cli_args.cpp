@@ -1,5 +1,6 @@
 #include "experiments/cli_args.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -15,9 +16,36 @@ OptionSpec OptionSpec::text(std::string name, std::string default_text, std::str
 }
 
 OptionSpec OptionSpec::number(const ParamSpec& p) {
-  std::ostringstream d;
-  d << p.default_value;
-  return {p.name, Kind::number, p.unit, d.str(), p.min_value, p.max_value, p.help};
+  return {p.name, Kind::number, p.unit, format_setting_number(p.default_value), p.min_value, p.max_value, p.help};
+}
+
+OptionSpec OptionSpec::whole(const ParamSpec& p) {
+  OptionSpec o = number(p);
+  o.integer = true;
+  return o;
+}
+
+OptionSpec OptionSpec::choice(std::string name, std::vector<std::string> choices, std::string default_text,
+                              std::string help) {
+  OptionSpec o = text(std::move(name), std::move(default_text), std::move(help));
+  o.choices = std::move(choices);
+  return o;
+}
+
+OptionSpec OptionSpec::setting(const Setting& s) {
+  std::string help = s.help;
+  if (!s.owner.empty() && s.kind != SettingKind::flag) help += " (needs --" + s.owner + ")";
+  switch (s.kind) {
+    case SettingKind::flag: return flag(s.name, help);
+    case SettingKind::choice:
+      return choice(s.name, s.choices, s.choices[static_cast<std::size_t>(s.default_value)], help);
+    case SettingKind::number: {
+      OptionSpec o = number({s.name, s.unit, s.default_value, s.min_value, s.max_value, help});
+      o.integer = s.integer;
+      return o;
+    }
+  }
+  return flag(s.name, help);
 }
 
 CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<OptionSpec>& specs) : specs_(specs) {
@@ -35,6 +63,7 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<OptionS
       name = name.substr(0, eq);
     }
     const OptionSpec& s = spec(name);
+    if (values_.count(name)) throw UsageError("--" + name + " given twice");
     if (s.kind == OptionSpec::Kind::flag) {
       if (eq != std::string::npos) throw UsageError("--" + name + " takes no value");
       values_[name] = "1";
@@ -54,6 +83,12 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<OptionS
         m << "--" << name << ": " << value << " is outside [" << s.min_value << ", " << s.max_value << "]";
         throw UsageError(m.str());
       }
+      if (s.integer && std::floor(v) != v) throw UsageError("--" + name + ": " + value + " is not a whole number");
+    }
+    if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), value) == s.choices.end()) {
+      std::string list;
+      for (const auto& c : s.choices) list += (list.empty() ? "" : "|") + c;
+      throw UsageError("--" + name + ": '" + value + "' is not one of " + list);
     }
     values_[name] = value;
   }
@@ -81,6 +116,12 @@ double CliArgs::number(const std::string& name) const {
   return std::strtod(it != values_.end() ? it->second.c_str() : s.default_text.c_str(), nullptr);
 }
 
+int CliArgs::integer(const std::string& name) const {
+  const OptionSpec& s = spec(name);
+  if (!s.integer) throw std::logic_error("--" + name + " is not a whole-number option");
+  return static_cast<int>(number(name));
+}
+
 std::string CliArgs::text(const std::string& name) const {
   const OptionSpec& s = spec(name);
   const auto it = values_.find(name);
@@ -95,7 +136,12 @@ std::string format_help(const std::string& usage, const std::string& summary,
     std::string left = "  --" + s.name;
     if (!s.unit.empty()) left += " [" + s.unit + "]";
     o << std::left << std::setw(34) << left << " " << std::setw(12) << s.default_text << " " << s.help;
-    if (s.kind == OptionSpec::Kind::number) o << " (" << s.min_value << " .. " << s.max_value << ")";
+    if (s.kind == OptionSpec::Kind::number) o << " (" << s.min_value << " .. " << s.max_value << (s.integer ? ", whole" : "") << ")";
+    if (!s.choices.empty()) {
+      std::string list;
+      for (const auto& c : s.choices) list += (list.empty() ? "" : "|") + c;
+      o << " (" << list << ")";
+    }
     o << "\n";
   }
   o << "  --help                             show this help\n";

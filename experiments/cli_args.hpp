@@ -1,12 +1,16 @@
 #pragma once
 // Strict command-line options: `--name value` or `--name` for flags. The option
-// names are the parameter names used in configs and result tables.
+// names are the parameter names used in configs and result tables. A number option
+// rejects text, non-finite values, values out of range and (whole options) fractions;
+// a choice option rejects anything else than its choices; an option given twice is an
+// error; each message names the option.
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "core/param_spec.hpp"
+#include "core/setting.hpp"
 
 namespace walker {
 
@@ -24,10 +28,17 @@ struct OptionSpec {
   double min_value = 0.0;
   double max_value = 0.0;
   std::string help;
+  bool integer = false;               // numbers: whole values only
+  std::vector<std::string> choices;   // texts: one of these (empty = any)
 
   static OptionSpec flag(std::string name, std::string help);
   static OptionSpec text(std::string name, std::string default_text, std::string help);
   static OptionSpec number(const ParamSpec& p);
+  static OptionSpec whole(const ParamSpec& p);  // a number that must be whole (counts, threads)
+  static OptionSpec choice(std::string name, std::vector<std::string> choices, std::string default_text,
+                           std::string help);
+  // The option of a trial setting (core/setting.hpp): a number, a flag (switches) or a choice.
+  static OptionSpec setting(const Setting& s);
 };
 
 class CliArgs {
@@ -39,6 +50,7 @@ class CliArgs {
   bool flag(const std::string& name) const;
   bool has(const std::string& name) const;
   double number(const std::string& name) const;  // the spec's default when absent
+  int integer(const std::string& name) const;    // a whole-number option
   std::string text(const std::string& name) const;
 
  private:

@@ -5,14 +5,14 @@
 #include <iostream>
 
 #include "core/walk_csv.hpp"
-#include "experiments/trial_options.hpp"
+#include "core/gait_file.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/trial_json.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
 #include "search/result_table.hpp"
 #include "sim/replay.hpp"
-#include "experiments/trial_setup.hpp"
+#include "sim/trial_setup.hpp"
 
 namespace walker {
 
@@ -77,20 +77,19 @@ int cmd_bench(const Args& argv) {
   // ankle and knee reflexes on), default settings.
   const auto gait = load_gait(default_gait_path());
   TrialSetup ts;
-  ts.condition.speed = 1.0;
-  ts.condition.duration_s = quick ? 2.0 : 60.0;
-  ts.gains.hip_on = ts.gains.ankle_on = ts.gains.knee_on = true;
-  const TrialOptions to = default_trial_options();
+  ts.set("speed", 1.0);
+  ts.set("duration_s", quick ? 2.0 : 60.0);
+  for (const char* reflex : {"hip", "ankle", "knee"}) ts.set(reflex, 1.0);
   std::vector<double> trial_walls;
   TrialResult tr;
   for (int r = 0; r < repeats; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
-    tr = run_trial(hoap2_model(), gait, ts.condition, ts.gains, to);
+    tr = run_trial(hoap2_model(), gait, ts);
     trial_walls.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
   }
   const double trial_wall = median(trial_walls);
   std::printf("\n%.0f s trial (%s after %.1f s), dt %.4f s, control %.3f s: median %.3f s wall = %.1fx real time\n",
-              ts.condition.duration_s, to_string(tr.status), tr.walk_time_s, to.physics.dt_s, to.control_dt_s, trial_wall,
+              ts.number("duration_s"), to_string(tr.status), tr.walk_time_s, ts.number("dt_s"), ts.number("control_dt_s"), trial_wall,
               tr.walk_time_s / trial_wall);
 
   // Parallel speed-up: the same batch of trials on 1 and 2 threads, results compared bit for bit.
@@ -98,11 +97,11 @@ int cmd_bench(const Args& argv) {
   std::vector<ParamRow> prow;
   for (int i = 0; i < n_par; ++i) prow.push_back(ParamRow{{{"start_phase_rad", 0.39 * i}}});
   TrialSetup ps = ts;
-  ps.condition.duration_s = quick ? 1.0 : 20.0;
+  ps.set("duration_s", quick ? 1.0 : 20.0);
   const EvaluateFn fn = [&](const ParamRow& row, std::size_t) {
-    Condition c = ps.condition;
-    c.start_phase_rad = row.values[0].second;
-    const TrialResult r = run_trial(hoap2_model(), gait, c, ps.gains, to);
+    TrialSetup s = ps;
+    s.set("start_phase_rad", row.values[0].second);
+    const TrialResult r = run_trial(hoap2_model(), gait, s);
     Evaluation e;
     e.score = r.walk_time_s;
     e.detail = nlohmann::json::parse(to_json(r).dump());
@@ -123,13 +122,13 @@ int cmd_bench(const Args& argv) {
   for (int i = 0; i < n_par; ++i) identical = identical && by_threads[1][i].detail == by_threads[2][i].detail;
   const double speedup = wall_by_threads[1] / wall_by_threads[2];
   std::printf("parallel: %d trials of %.0f s: 1 thread %.3f s, 2 threads %.3f s (medians of %d): speed-up %.2fx; results %s\n",
-              n_par, ps.condition.duration_s, wall_by_threads[1], wall_by_threads[2], quick ? 1 : 3, speedup,
+              n_par, ps.number("duration_s"), wall_by_threads[1], wall_by_threads[2], quick ? 1 : 3, speedup,
               identical ? "bit-identical" : "DIFFER");
   if (!args.text("out").empty()) {
     auto table = new_result_table(make_run_context({{"repeats", repeats}}, to_json(PhysicsSettings{}), 0, 1));
     table["id"] = "bench_physics";
     table["rows"] = rows;
-    table["trial"] = {{"duration_s", ts.condition.duration_s}, {"median_wall_s", trial_wall},
+    table["trial"] = {{"duration_s", ts.number("duration_s")}, {"median_wall_s", trial_wall},
                       {"real_time_factor", tr.walk_time_s / trial_wall}, {"status", to_string(tr.status)}};
     table["parallel"] = {{"trials", n_par}, {"wall_1_thread_s", wall_by_threads[1]}, {"wall_2_threads_s", wall_by_threads[2]},
                          {"speedup", speedup}, {"bit_identical", identical}};

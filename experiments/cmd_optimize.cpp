@@ -8,9 +8,10 @@
 #include "core/config_reader.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
+#include "experiments/setup_options.hpp"
 #include "experiments/gain_objective.hpp"
 #include "experiments/progress.hpp"
-#include "experiments/trial_options.hpp"
+#include "core/gait_file.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 
@@ -20,21 +21,13 @@ namespace {
 
 const char* const kDefaultSpace = "B_ankle:0.001:3:log,B_knee:10:1000:log,B_ankle_bis:0.01:3:log";
 
-// The condition lists: option/config name -> condition value name.
-const std::vector<std::pair<std::string, std::string>>& condition_lists() {
-  static const std::vector<std::pair<std::string, std::string>> l = {{"speeds", "speed"},
-                                                                     {"slope_deg", "slope_deg"},
-                                                                     {"gravity_mps2", "gravity_mps2"},
-                                                                     {"amplitude", "amplitude"},
-                                                                     {"start_phase_rad", "start_phase_rad"}};
+// The condition lists, by their setting names: each takes one value or a list.
+const std::vector<std::string>& condition_lists() {
+  static const std::vector<std::string> l = {"speed", "slope_deg", "gravity_mps2", "amplitude", "start_phase_rad"};
   return l;
 }
 
-const ParamSpec& condition_spec(const std::string& name) {
-  for (const ParamSpec& p : condition_param_specs())
-    if (p.name == name) return p;
-  throw std::logic_error("no condition spec " + name);
-}
+const Setting& condition_spec(const std::string& name) { return *trial_registry()->find(name); }
 
 std::string join(const std::vector<double>& v) {
   std::ostringstream o;
@@ -55,7 +48,7 @@ struct Settings {
 };
 
 void check_list(const std::string& where, const std::string& name, const std::vector<double>& v) {
-  const ParamSpec& p = condition_spec(name);
+  const Setting& p = condition_spec(name);
   for (double x : v)
     if (x < p.min_value || x > p.max_value) {
       std::ostringstream m;
@@ -64,8 +57,8 @@ void check_list(const std::string& where, const std::string& name, const std::ve
     }
 }
 
-// The config file, strict: {"condition", "reflexes", "variants", "gains"} as walker run's,
-// "conditions": {"speeds": [..], "slope_deg": [..], ...}, "space": "name:lo:hi:scale,..." or
+// The config file, strict: the setup sections as walker run's, "conditions": {"speed": [..],
+// "slope_deg": [..], ...}, "space": "name:lo:hi:scale,..." or
 // [{"name", "lower", "upper", "scale"}], and the search settings by their option names.
 void read_config(const std::string& path, Settings& s) {
   ConfigReader cfg = ConfigReader::from_file(path);
@@ -73,9 +66,14 @@ void read_config(const std::string& path, Settings& s) {
     cfg.child("condition").fail("duration_s", "set search_duration_s and final_duration_s instead");
   s.base = read_trial_setup(cfg, s.base);
   ConfigReader lists = cfg.child("conditions");
-  for (const auto& [opt, name] : condition_lists()) {
-    const ParamSpec& p = condition_spec(name);
-    if (lists.has(opt)) s.lists.push_back({name, lists.numbers(opt, {}, p.min_value, p.max_value)});
+  for (const auto& name : condition_lists()) {
+    const Setting& p = condition_spec(name);
+    if (!lists.has(name)) continue;
+    const std::vector<double> v = lists.numbers(name, {}, p.min_value, p.max_value);
+    bool replaced = false;
+    for (auto& l : s.lists)
+      if (l.first == name) l.second = v, replaced = true;
+    if (!replaced) s.lists.push_back({name, v});
   }
   if (cfg.has("space")) {
     if (cfg.node().at("space").is_array()) {
@@ -120,43 +118,38 @@ int cmd_optimize(const Args& argv) {
       OptionSpec::text("config", "", "JSON settings (keys as these options; see the summary); options override it"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
       OptionSpec::text("out", "optimize.json", "output JSON file"),
-      OptionSpec::text("speeds", "", "condition set: speed multipliers, e.g. 1.2,1.25"),
+      OptionSpec::text("speed", "1.1", "condition set: speed multipliers, e.g. 1.2,1.25"),
       OptionSpec::text("slope_deg", "", "condition set: slopes [deg]"),
       OptionSpec::text("gravity_mps2", "", "condition set: gravities [m/s^2]"),
       OptionSpec::text("amplitude", "", "condition set: amplitude multipliers"),
       OptionSpec::text("start_phase_rad", "", "condition set: CPG start phases [rad]"),
+      OptionSpec::setting(*trial_registry()->find("backwards")),
       OptionSpec::text("space", kDefaultSpace,
                        "search space name:lower:upper[:log|linear],...; names: gains, alpha_plus_beta_rad, amplitude, speed"),
-      OptionSpec::number({"budget", "1", d.budget, 1, 100000, "objective evaluations (each runs every condition)"}),
-      OptionSpec::number({"seed", "1", d.seed, 0, 2147483647, "LHS seed; same seed -> same history"}),
-      OptionSpec::number({"threads", "1", d.threads, 0, 256, "worker threads (0 = all cores); no effect on results"}),
+      OptionSpec::whole({"budget", "1", d.budget, 1, 100000, "objective evaluations (each runs every condition)"}),
+      OptionSpec::whole({"seed", "1", d.seed, 0, 2147483647, "LHS seed; same seed -> same history"}),
+      OptionSpec::whole({"threads", "1", d.threads, 0, 256, "worker threads (0 = all cores); no effect on results"}),
       OptionSpec::text("aggregate", d.aggregate, "mean or min of the scores over the conditions"),
       OptionSpec::text("goal", d.goal, "walk, or tight_turn (adds the turn-radius term)"),
       OptionSpec::number({"search_duration_s", "s", d.search_duration_s, 0.1, 3600, "trial length during the search"}),
       OptionSpec::number({"final_duration_s", "s", d.final_duration_s, 0.1, 3600, "trial length of the finalists and re-evaluation"}),
-      OptionSpec::number({"finalists", "1", d.finalists, 1, 100, "best distinct points re-run at final_duration_s"}),
+      OptionSpec::whole({"finalists", "1", d.finalists, 1, 100, "best distinct points re-run at final_duration_s"}),
       OptionSpec::text("check_phases_rad", join(d.check_phases), "start phases of the re-evaluation [rad]"),
-      OptionSpec::number({"local_starts", "1", d.local_starts, 1, 64, "Subplex starts after the LHS phase"}),
+      OptionSpec::whole({"local_starts", "1", d.local_starts, 1, 64, "Subplex starts after the LHS phase"}),
       OptionSpec::number({"global_fraction", "1", d.global_fraction, 0, 1, "share of the budget for the LHS phase"}),
       OptionSpec::flag("start_from_base", "evaluate the fixed gains (clamped into the space) first"),
       OptionSpec::flag("no_history", "leave the per-evaluation history out of the output"),
       OptionSpec::flag("quiet", "no progress on stderr")};
-  for (const auto& name : reflex_switch_names()) specs.push_back(OptionSpec::flag(name, "switch on " + name));
-  for (const char* v : {"ankle_variant", "knee_variant", "sagittal_signal", "torso_signal"})
-    specs.push_back(OptionSpec::text(v, "", "eq15|eq16|eq17, eq18|eq20|eq21, com|cop, tilt|rate"));
-  for (const auto& p : reflex_param_specs()) {
-    ParamSpec fixed = p;
-    fixed.help = "fixed gain (when not searched): " + p.help;
-    specs.push_back(OptionSpec::number(fixed));
-  }
-  specs.push_back(OptionSpec::number({"alpha_plus_beta_rad", "rad", 0.0, 0.0, 1.0, "turning, alpha/beta = 0.13/0.11"}));
-  specs = concat(specs, physics_options());
+  std::vector<std::string> fixed_sections;
+  for (const auto& sec : trial_registry()->sections())
+    if (sec != "condition") fixed_sections.push_back(sec);
+  specs = concat(specs, setup_options(fixed_sections));
   const CliArgs args(argv, specs);
   const ScoreSettings score_doc;
   if (print_help_if_asked(
           args, "walker optimize [options]",
           "Optimise reflex gains over a condition set (the cartesian product of the given lists;\n"
-          "the base condition is speed 1.1, flat, 9.81 m/s^2). Search: LHS then Subplex\n"
+          "by default speed 1.1, flat, 9.81 m/s^2). Search: LHS then Subplex\n"
           "(search/optimizer.hpp), deterministic for a seed whatever --threads. Trials run\n"
           "search_duration_s during the search; the best `finalists` distinct points are re-run\n"
           "at final_duration_s, the best of them wins and is re-evaluated at check_phases_rad.\n"
@@ -164,17 +157,20 @@ int cmd_optimize(const Args& argv) {
               score_formula(score_doc) +
               "\n  goal tight_turn: " + score_formula(ScoreSettings{ScoreGoal::tight_turn, {}}) +
               "\nthen the mean (or min) over the conditions.\n"
-              "Config keys: condition, reflexes, variants, gains (as walker run), conditions {speeds,\n"
+              "Config keys: the setup sections (as walker run), conditions {speed,\n"
               "slope_deg, gravity_mps2, amplitude, start_phase_rad: [..]}, space, budget, seed, threads,\n"
               "aggregate, goal, search_duration_s, final_duration_s, finalists, check_phases_rad,\n"
               "local_starts, global_fraction, start_from_base.",
           specs))
     return 0;
 
+  require_writable_parent(args.text("out"), "--out");
   Settings s;
+  s.lists.push_back({"speed", {1.1}});  // section 3's speed unless told otherwise
   if (!args.text("config").empty()) read_config(args.text("config"), s);
   try {
-    for (const auto& [opt, name] : condition_lists()) {
+    for (const auto& name : condition_lists()) {
+      const std::string& opt = name;
       if (!args.has(opt)) continue;
       std::vector<double> v;
       try {
@@ -189,13 +185,8 @@ int cmd_optimize(const Args& argv) {
         if (l.first == name) l.second = v, replaced = true;
       if (!replaced) s.lists.push_back({name, v});
     }
-    for (const auto& p : reflex_param_specs())
-      if (args.has(p.name)) apply_value(s.base, p.name, args.number(p.name));
-    for (const auto& name : reflex_switch_names())
-      if (args.flag(name)) apply_value(s.base, name, 1.0);
-    if (args.has("alpha_plus_beta_rad")) apply_value(s.base, "alpha_plus_beta_rad", args.number("alpha_plus_beta_rad"));
-    for (const char* v : {"ankle_variant", "knee_variant", "sagittal_signal", "torso_signal"})
-      if (args.has(v)) apply_variant(s.base, v, args.text(v));
+    apply_setup_options(args, s.base, fixed_sections);
+    if (args.flag("backwards")) s.base.set("backwards", 1.0);
   } catch (const std::invalid_argument& e) {
     throw UsageError(e.what());
   }
@@ -206,9 +197,6 @@ int cmd_optimize(const Args& argv) {
       {"search_duration_s", &s.search_duration_s}, {"final_duration_s", &s.final_duration_s}};
   for (const auto& [n, field] : numbers)
     if (args.has(n)) *field = args.number(n);
-  for (const char* n : {"budget", "seed", "threads", "finalists", "local_starts"})
-    if (args.has(n) && args.number(n) != static_cast<double>(static_cast<long long>(args.number(n))))
-      throw UsageError(std::string("--") + n + ": must be a whole number");
   if (args.has("space")) s.space = args.text("space");
   if (args.has("aggregate")) s.aggregate = args.text("aggregate");
   if (args.has("goal")) s.goal = args.text("goal");
@@ -242,6 +230,10 @@ int cmd_optimize(const Args& argv) {
   for (const auto& [name, values] : s.lists)
     for (const Dimension& dim : spec.space.dimensions())
       if (dim.name == name) throw UsageError("--space: '" + name + "' is searched and also given as a condition list");
+  // Searching a setting that acts on nothing would score every point the same.
+  for (const Dimension& dim : spec.space.dimensions())
+    if (!s.base.in_effect(dim.name)) throw UsageError("--space: searching " + dim.name + " does nothing: " + why_ineffective(s.base, dim.name));
+  require_effective(s.base);
   spec.conditions = condition_product(s.lists);
   spec.search_duration_s = s.search_duration_s;
   spec.final_duration_s = s.final_duration_s;
@@ -255,20 +247,13 @@ int cmd_optimize(const Args& argv) {
   if (s.start_from_base) {
     std::vector<double> v;
     for (const Dimension& dim : spec.space.dimensions()) {
-      TrialSetup probe = s.base;
-      double x = dim.name == "speed" ? probe.condition.speed
-                 : dim.name == "amplitude" ? probe.condition.amplitude
-                 : dim.name == "alpha_plus_beta_rad" ? probe.gains.turn_alpha_rad + probe.gains.turn_beta_rad
-                                                     : *reflex_gain_by_name(probe.gains, dim.name);
-      v.push_back(std::clamp(x, dim.lower, dim.upper));
+      v.push_back(std::clamp(s.base.number(dim.name), dim.lower, dim.upper));
     }
     spec.optimizer.initial_points = {spec.space.make_row(v)};
   }
 
   TrialContext ctx;
   ctx.gait = load_gait(args.text("gait"));
-  ctx.options = default_trial_options();
-  if (args.has("dt_s") || args.has("stepper") || args.has("quick_step_iterations")) ctx.options.physics = read_physics(args);
   const int threads = resolve_thread_count(spec.optimizer.threads);
 
   std::unique_ptr<Progress> progress;
@@ -280,7 +265,7 @@ int cmd_optimize(const Args& argv) {
   if (progress) progress->finish();
 
   nlohmann::ordered_json settings;
-  settings["base"] = to_json(spec.base);
+  settings["base"] = spec.base.to_json();
   nlohmann::ordered_json lists;
   for (const auto& [name, values] : s.lists) lists[name] = values;
   settings["condition_lists"] = lists;
@@ -295,13 +280,18 @@ int cmd_optimize(const Args& argv) {
   settings["local_starts"] = s.local_starts;
   settings["global_fraction"] = s.global_fraction;
   settings["start_from_base"] = s.start_from_base;
-  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(ctx.options.physics),
+  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(spec.base.physics()),
                                                  spec.optimizer.seed, threads));
   std::string command = "walker optimize";
   for (const auto& a : argv) command += " " + a;
   table["command"] = command;
   const nlohmann::ordered_json body = to_json(o, spec, !args.flag("no_history"));  // named: items() must not outlive it
   for (const auto& [k, v] : body.items()) table[k] = v;
+  // The winner as ready configs: walker run --config <out>#/best_setup (the first condition).
+  nlohmann::ordered_json setups = nlohmann::ordered_json::array();
+  for (const ConditionOutcome& c : o.per_condition) setups.push_back(c.resolved.to_json());
+  table["best_setup"] = setups.at(0);
+  table["best_setups"] = setups;
   write_result_table(args.text("out"), table);
 
   std::cout << "best " << o.best.to_json().dump() << ": search score " << o.best_search_score << ", final score "

@@ -1,13 +1,14 @@
 // walker physics-study: choose the stepper and dt by measurement (sim/README.md).
 // For each setting: standing force sum over 10 s, the open-loop replay outcome,
 // and steps per second, against the finest world_step run as the reference.
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iostream>
 
 #include "core/walk_csv.hpp"
-#include "experiments/trial_options.hpp"
-#include "experiments/trial_setup.hpp"
+#include "core/gait_file.hpp"
+#include "sim/trial.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
 #include "search/result_table.hpp"
@@ -28,6 +29,7 @@ int cmd_physics_study(const Args& argv) {
                           specs))
     return 0;
   const bool quick = args.flag("quick");
+  require_writable_parent(args.text("out"), "--out");
   const Trajectory walk = trajectory_from_csv(WalkCsv::read(args.text("csv")));
   const auto gait = load_gait(default_gait_path());
   struct Setting {
@@ -76,13 +78,16 @@ int cmd_physics_study(const Args& argv) {
     nlohmann::ordered_json trials = nlohmann::ordered_json::array();
     for (const auto& [speed, reflexes] : std::vector<std::pair<double, bool>>{{1.0, false}, {1.1, false}, {1.1, true}}) {
       TrialSetup ts;
-      ts.condition.speed = speed;
-      ts.condition.duration_s = quick ? 3.0 : 60.0;
-      if (reflexes) ts.gains.hip_on = ts.gains.ankle_on = ts.gains.knee_on = true;
-      TrialOptions to = default_trial_options();
-      to.physics = p;
+      ts.set("speed", speed);
+      ts.set("duration_s", quick ? 3.0 : 60.0);
+      if (reflexes)
+        for (const char* reflex : {"hip", "ankle", "knee"}) ts.set(reflex, 1.0);
+      ts.set("dt_s", s.dt_s);
+      ts.set("stepper", s.stepper == Stepper::world_step ? 0.0 : 1.0);
+      if (s.stepper == Stepper::quick_step) ts.set("quick_step_iterations", s.iterations);
+      ts.set("control_dt_s", std::max(0.01, s.dt_s));
       const auto t2 = std::chrono::steady_clock::now();
-      const TrialResult tr = run_trial(hoap2_model(), gait, ts.condition, ts.gains, to);
+      const TrialResult tr = run_trial(hoap2_model(), gait, ts);
       const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t2).count();
       trials.push_back({{"speed", speed}, {"reflexes", reflexes ? "hip+ankle+knee" : "none"}, {"status", to_string(tr.status)},
                         {"walk_time_s", tr.walk_time_s}, {"distance_m", tr.distance_m},

@@ -24,9 +24,10 @@
 
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
+#include "experiments/setup_options.hpp"
 #include "experiments/gain_objective.hpp"
 #include "experiments/progress.hpp"
-#include "experiments/trial_options.hpp"
+#include "core/gait_file.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
@@ -69,17 +70,18 @@ std::vector<double> steps(double from, double to, double step) {
   return v;
 }
 
-std::vector<RecordDef> record_defs(const Settings& st) {
+std::vector<RecordDef> record_defs(const Settings& st, const TrialSetup& model) {
   std::vector<RecordDef> defs;
   const char* const gains3 = "B_ankle:0.001:3:log,B_knee:10:1000:log,B_ankle_bis:0.01:3:log";
   {
     RecordDef d;
+    d.base = model;
     d.id = "highest_speed";
     d.title = "highest speed multiplier walking 60 s";
     d.unit = "x";
     d.level_name = "speed";
     d.levels = st.quick ? std::vector<double>{1.0, 1.1} : steps(1.1, 2.0, 0.05);
-    d.base.gains.ankle_on = d.base.gains.knee_on = d.base.gains.sagittal_on = d.base.gains.hip_on = true;
+    for (const char* reflex : {"ankle", "knee", "sagittal", "hip"}) d.base.set(reflex, 1.0);
     d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM) + hip (eq. 22 + ankle2 companion)";
     d.space = std::string(gains3) + ",B1:100:5000:log,B2:1:1000:log";
     d.thesis = {{"value", 1.3},
@@ -88,12 +90,13 @@ std::vector<RecordDef> record_defs(const Settings& st) {
   }
   {
     RecordDef d;
+    d.base = model;
     d.id = "steepest_slope";
     d.title = "steepest slope climbed for 60 s";
     d.unit = "deg";
     d.level_name = "slope_deg";
     d.levels = st.quick ? std::vector<double>{1.0, 2.0} : steps(1.0, 15.0, 1.0);
-    d.base.gains.ankle_on = d.base.gains.knee_on = d.base.gains.sagittal_on = d.base.gains.torso_on = true;
+    for (const char* reflex : {"ankle", "knee", "sagittal", "torso"}) d.base.set(reflex, 1.0);
     d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM) + torso (eq. 26, tilt)";
     d.space = std::string(gains3) + ",B_torso:50:2000:log,speed:0.8:1.4:linear,amplitude:0.6:1.0:linear";
     d.thesis = {{"value", 4.0}, {"text", "4 deg walks on (B_torso 900, amplitude 0.76); 5 deg walks 32 s (4.4)"}};
@@ -101,11 +104,12 @@ std::vector<RecordDef> record_defs(const Settings& st) {
   }
   {
     RecordDef d;
+    d.base = model;
     d.id = "tightest_turn";
     d.title = "smallest turn radius of a 60 s walk";
     d.unit = "m";
     d.levels = {kNaN};  // one optimisation
-    d.base.gains.ankle_on = d.base.gains.knee_on = d.base.gains.sagittal_on = d.base.gains.turning_on = true;
+    for (const char* reflex : {"ankle", "knee", "sagittal", "turning"}) d.base.set(reflex, 1.0);
     d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM) + turning (alpha/beta = 0.13/0.11)";
     d.space = std::string("alpha_plus_beta_rad:0.02:0.92:linear,speed:0.8:1.3:linear,") + gains3;
     d.goal = ScoreGoal::tight_turn;
@@ -115,6 +119,7 @@ std::vector<RecordDef> record_defs(const Settings& st) {
   }
   {
     RecordDef d;
+    d.base = model;
     d.id = "lowest_gravity";
     d.title = "lowest gravity walking 60 s";
     d.unit = "m/s^2";
@@ -122,7 +127,7 @@ std::vector<RecordDef> record_defs(const Settings& st) {
     d.levels = st.quick ? std::vector<double>{9.81, 5.0}
                         : std::vector<double>{9.81, 7.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.635, 1.3, 1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2};
     d.lower_is_better = true;
-    d.base.gains.ankle_on = d.base.gains.knee_on = d.base.gains.sagittal_on = true;
+    for (const char* reflex : {"ankle", "knee", "sagittal"}) d.base.set(reflex, 1.0);
     d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM)";
     d.space = std::string("speed:0.1:1.6:linear,") + gains3;
     d.thesis = {{"value", 1.635},
@@ -152,8 +157,8 @@ bool passes(const RecordDef& d, const GainSearchOutcome& o, const Settings& st) 
       // A circle walked, not a pivot on the spot: the arc |heading| x radius must be as long
       // as the forward distance a passing walk needs.
       if (!(std::isfinite(r.turn_radius_m) && r.turn_radius_m > 0)) return false;
-      if (!(std::abs(r.heading_change_rad) * r.turn_radius_m >= st.min_progress_mps * c.resolved.duration_s)) return false;
-    } else if (!(r.distance_m >= st.min_progress_mps * c.resolved.duration_s)) {
+      if (!(std::abs(r.heading_change_rad) * r.turn_radius_m >= st.min_progress_mps * c.resolved.number("duration_s"))) return false;
+    } else if (!(r.distance_m >= st.min_progress_mps * c.resolved.number("duration_s"))) {
       return false;
     }
   }
@@ -253,8 +258,7 @@ nlohmann::ordered_json record_json(const RecordDef& d, const RecordRun& run) {
     nlohmann::ordered_json b = to_json(o, best->spec, false);
     nlohmann::ordered_json rec;
     rec["params"] = o.best.to_json();
-    rec["gains"] = plain(nlohmann::ordered_json(to_json(o.best_gains)));
-    rec["condition"] = b["best"]["per_condition"][0]["resolved_condition"];
+    rec["setup"] = o.per_condition.at(0).resolved.to_json();  // walker run --config records.json#/records/<i>/record/setup
     rec["final_trial"] = b["best"]["per_condition"][0]["trial"];
     rec["reevaluation"] = b["reevaluation"];
     rec["finalists"] = b["finalists"];
@@ -289,7 +293,7 @@ int cmd_records(const Args& argv) {
       OptionSpec::text("check_phases_rad", "0.5,1.5,2.5,3.5,4.5", "start phases of the re-evaluation [rad]"),
       OptionSpec::flag("quick", "smoke version: budget 6, 2 levels per ladder, 3 s / 4 s trials, 2 check phases, no progress minimum"),
       OptionSpec::flag("quiet", "no progress on stderr")};
-  specs = concat(specs, physics_options());
+  specs = concat(specs, setup_options(model_sections()));
   const CliArgs args(argv, specs);
   if (print_help_if_asked(
           args, "walker records [options]",
@@ -338,7 +342,9 @@ int cmd_records(const Args& argv) {
       throw UsageError(std::string("--check_phases_rad: ") + e.what());
     }
   }
-  std::vector<RecordDef> defs = record_defs(st);
+  TrialSetup model;
+  apply_setup_options(args, model, model_sections());
+  std::vector<RecordDef> defs = record_defs(st, model);
   if (!args.text("only").empty()) {
     std::vector<RecordDef> chosen;
     std::string item;
@@ -353,8 +359,6 @@ int cmd_records(const Args& argv) {
 
   TrialContext ctx;
   ctx.gait = load_gait(args.text("gait"));
-  ctx.options = default_trial_options();
-  if (args.has("dt_s") || args.has("stepper") || args.has("quick_step_iterations")) ctx.options.physics = read_physics(args);
   const int threads = resolve_thread_count(st.threads);
   // Ladders side by side, one per thread; spare threads go to each ladder's optimiser.
   const int outer = std::min<int>(threads, static_cast<int>(defs.size()));
@@ -406,7 +410,7 @@ int cmd_records(const Args& argv) {
   settings["objective"] = {{"walk", score_formula(ScoreSettings{})},
                            {"tight_turn", score_formula(ScoreSettings{ScoreGoal::tight_turn, {}})}};
   settings["quick"] = st.quick;
-  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(ctx.options.physics),
+  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(model.physics()),
                                                  st.seed, threads));
   std::string command = "walker records";
   for (const auto& a : argv) command += " " + a;

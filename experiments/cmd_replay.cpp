@@ -5,6 +5,7 @@
 #include "core/walk_csv.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
+#include "experiments/setup_options.hpp"
 #include "sim/replay.hpp"
 
 namespace walker {
@@ -18,7 +19,7 @@ int cmd_replay(const Args& argv) {
                              OptionSpec::number({"gravity_mps2", "m/s^2", 9.81, 0.1, 50, "gravity magnitude"}),
                              OptionSpec::number({"slope_deg", "deg", 0.0, -30, 30, "gravity tilt"}),
                              OptionSpec::flag("json", "print the result as JSON")},
-                            physics_options());
+                            setup_options({"physics"}));
   const CliArgs args(argv, specs);
   if (print_help_if_asked(args, "walker replay [options]",
                           "Replay the real walk trajectories open loop and report walk time,\n"
@@ -32,7 +33,7 @@ int cmd_replay(const Args& argv) {
   o.control_step_s = args.number("control_step_s");
   o.gravity_mps2 = args.number("gravity_mps2");
   o.slope_rad = args.number("slope_deg") * M_PI / 180.0;
-  const PhysicsSettings physics = read_physics(args);
+  const PhysicsSettings physics = physics_from_args(args);
   const ReplayResult r = run_replay(hoap2_model(), physics, trajectory_from_csv(csv), o);
   if (args.flag("json")) {
     nlohmann::ordered_json j = {{"csv", csv.path()}, {"speed", o.speed}, {"fell", r.fell},

@@ -1,138 +1,77 @@
 // walker reproduce: every thesis table, side by side with the thesis's numbers.
-#include <filesystem>
 #include <iostream>
-#include <set>
 #include <sstream>
 
 #include "core/config_reader.hpp"
+#include "core/data_paths.hpp"
+#include "experiments/batch_options.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
-#include "experiments/records_report.hpp"
-#include "experiments/report.hpp"
-#include "experiments/table_runner.hpp"
-#include "experiments/trajectory_figures.hpp"
-#include "experiments/trial_options.hpp"
-#include "search/parallel_evaluate.hpp"
-#include "search/result_table.hpp"
+#include "experiments/reproduction.hpp"
 
 namespace walker {
 
 namespace {
 
+// "a,b" -> {"a", "b"}; an empty item is an error.
 std::vector<std::string> split_ids(const std::string& s) {
   std::vector<std::string> out;
   std::stringstream ss(s);
   std::string id;
-  while (std::getline(ss, id, ','))
-    if (!id.empty()) out.push_back(id);
+  while (std::getline(ss, id, ',')) {
+    if (id.empty()) throw UsageError("--only: an empty table id in '" + s + "'");
+    out.push_back(id);
+  }
+  if (!s.empty() && s.back() == ',') throw UsageError("--only: an empty table id in '" + s + "'");
   return out;
 }
 
 }  // namespace
 
 int cmd_reproduce(const Args& argv) {
-  const std::string src = WALKER_SOURCE_DIR;
-  const std::vector<OptionSpec> specs = concat({
-      OptionSpec::text("tables", src + "/experiments/reference/thesis_tables.json", "the thesis tables (project copy)"),
-      OptionSpec::text("specs", src + "/experiments/specs", "folder of experiment specs, one per table id"),
-      OptionSpec::text("gait", default_gait_path(), "learned gait file"),
-      OptionSpec::text("out", "results", "output folder: <id>.json, REPORT.md, figures/"),
-      OptionSpec::text("only", "", "comma-separated table ids to run (the report keeps the others' last results)"),
-      OptionSpec::number({"threads", "1", 0, 0, 256, "worker threads (0 = all cores)"}),
-      OptionSpec::number({"repeats", "1", 3, 1, 32, "trials per row, at CPG start phases 2 pi k / repeats (median reported)"}),
-      OptionSpec::flag("quick", "short smoke version: 3 s trials, 3-point frequency grids"),
-      OptionSpec::flag("resume", "continue an interrupted run from <out>/reproduce.checkpoint.jsonl"),
-      OptionSpec::flag("keep_checkpoint", "keep the checkpoint after a complete run"),
-      OptionSpec::flag("no_figures", "skip the SVG figures"),
-      OptionSpec::flag("list", "only list the tables and whether each has a spec")},
-      physics_options());
+  const ReproduceRequest d;
+  const std::vector<OptionSpec> specs = concat(
+      {OptionSpec::text("tables", d.tables_path, "the thesis tables (the project's copy), relative to the data root"),
+       OptionSpec::text("specs", d.specs_dir, "folder of experiment specs, one per thesis table id"),
+       OptionSpec::text("only", "", "comma-separated thesis table ids to run (the report keeps the others' last results)"),
+       OptionSpec::flag("list", "only list the thesis tables and whether each spec reads")},
+      batch_options(d));
   const CliArgs args(argv, specs);
-  if (print_help_if_asked(args, "walker reproduce [options]",
-                          "Run the experiment spec of every thesis table and write results/<id>.json and\n"
-                          "results/REPORT.md with the thesis's values beside ours. Rows run in parallel;\n"
-                          "results do not depend on the thread count.",
+  if (print_help_if_asked(args, "walker reproduce [options] [model settings]",
+                          "Run the spec of every thesis table and write <out>/<id>.json and <out>/REPORT.md\n"
+                          "with the thesis's values beside ours and the thesis's findings checked. Rows run in\n"
+                          "parallel; results do not depend on the thread count. Model settings (readings,\n"
+                          "scales, controller, physics) apply to every row, e.g. --physics webots.",
                           specs))
     return 0;
-  const nlohmann::json thesis = load_json_file(args.text("tables"));
-  const nlohmann::json& tables = thesis.at("tables");
-  std::vector<std::string> order;
-  for (const auto& t : tables) order.push_back(t.at("id").get<std::string>());
-
+  ReproduceRequest r;
+  read_batch_options(args, argv, "walker reproduce", r);
+  r.tables_path = args.text("tables");
+  r.specs_dir = args.text("specs");
+  if (args.has("only")) {
+    r.only = split_ids(args.text("only"));
+    if (r.only.empty()) throw UsageError("--only: no table id given");
+  }
   if (args.flag("list")) {
+    const std::vector<std::string> ids = thesis_table_ids(load_json_file(resolve_data_path(r.tables_path)));
+    const std::string dir = resolve_data_path(r.specs_dir);
     int ready = 0;
-    for (const auto& id : order) {
-      const bool has = std::filesystem::exists(args.text("specs") + "/" + id + ".json");
-      ready += has;
-      std::cout << "  " << id << std::string(id.size() < 30 ? 30 - id.size() : 1, ' ') << (has ? "spec ready" : "not implemented yet") << "\n";
+    for (const auto& id : ids) {
+      std::string state = "spec ready";
+      try {
+        load_specs(dir, {id});
+        ++ready;
+      } catch (const ConfigError& e) {
+        state = std::string("spec error: ") + e.what();
+      }
+      std::cout << "  " << id << std::string(id.size() < 30 ? 30 - id.size() : 1, ' ') << state << "\n";
     }
-    std::cout << ready << " of " << order.size() << " tables have a spec\n";
-    return 0;
+    std::cout << ready << " of " << ids.size() << " thesis tables have a spec that reads\n";
+    return ready == static_cast<int>(ids.size()) ? 0 : 2;
   }
-
-  // Select and validate every spec before any simulation.
-  std::vector<std::string> selected = order;
-  if (!args.text("only").empty()) {
-    selected = split_ids(args.text("only"));
-    const std::set<std::string> known(order.begin(), order.end());
-    for (const auto& id : selected)
-      if (!known.count(id)) throw UsageError("--only: unknown table id '" + id + "' (walker reproduce --list)");
-  }
-  std::vector<ExperimentSpec> chosen;
-  for (const auto& id : selected) {
-    const std::string path = args.text("specs") + "/" + id + ".json";
-    if (!std::filesystem::exists(path)) {
-      std::cerr << "walker reproduce: " << id << ": not implemented yet (no " << path << ")\n";
-      continue;
-    }
-    chosen.push_back(read_experiment_spec(path));
-    if (chosen.back().id != id) throw ConfigError(path, "id", "expected '" + id + "'");
-  }
-  const auto gait = load_gait(args.text("gait"));
-  const std::string out = args.text("out");
-  std::filesystem::create_directories(out);
-
-  TableRunOptions o;
-  o.quick = args.flag("quick");
-  o.threads = static_cast<int>(args.number("threads"));
-  o.checkpoint_path = out + "/reproduce.checkpoint.jsonl";
-  o.resume = args.flag("resume");
-  o.repeats = static_cast<int>(args.number("repeats"));
-  o.trial = default_trial_options();
-  if (args.has("dt_s") || args.has("stepper")) o.trial.physics = read_physics(args);
-  const TableRunOutput run = run_tables(chosen, tables, gait, o);
-
-  const int threads = resolve_thread_count(o.threads);
-  for (size_t i = 0; i < chosen.size(); ++i) {
-    auto table = new_result_table(make_run_context(chosen[i].source, to_json(o.trial.physics), 0, threads));
-    for (const auto& [k, v] : run.tables[i].items()) table[k] = v;
-    write_result_table(out + "/" + chosen[i].id + ".json", table);
-  }
-
-  // The report covers every table with a result in `out`, this run's and earlier ones'.
-  TablesById all;
-  for (const auto& id : order) {
-    const std::string path = out + "/" + id + ".json";
-    if (std::filesystem::exists(path)) all[id] = read_json_file(path);
-  }
-  std::vector<std::string> figures;
-  if (!args.flag("no_figures")) {
-    std::filesystem::create_directories(out + "/figures");
-    figures = write_report_figures(all, out + "/figures");
-    for (const auto& f : write_trajectory_figures(gait, o.trial, out + "/figures", o.quick ? 3.0 : 12.0)) figures.push_back(f);
-  }
-  nlohmann::ordered_json info;
-  std::string command = "walker reproduce";
-  for (const auto& a : argv) command += " " + a;
-  info["command"] = command;
-  info["context"] = make_context(make_run_context({{"only", args.text("only")}, {"quick", o.quick}}, to_json(o.trial.physics), 0, threads));
-  info["jobs"] = run.jobs;
-  info["evaluated"] = run.evaluated;
-  info["resumed"] = run.resumed;
-  info["wall_time_s"] = run.wall_time_s;
-  write_text_atomic(out + "/REPORT.md", render_report(all, order, info, check_findings(all), figures, render_records_section(out)));
-  if (!args.flag("keep_checkpoint")) std::filesystem::remove(o.checkpoint_path);
-  std::cout << "ran " << run.evaluated << " trials (" << run.resumed << " resumed) of " << chosen.size()
-            << " tables in " << run.wall_time_s << " s on " << threads << " threads; wrote " << out << "/REPORT.md\n";
+  const BatchOutcome o = reproduce(r);
+  std::cout << "ran " << o.run.evaluated << " trials (" << o.run.resumed << " resumed) of " << o.specs.size()
+            << " tables in " << o.run.wall_time_s << " s; wrote " << r.out_dir << "/REPORT.md\n";
   return 0;
 }
 

@@ -1,13 +1,13 @@
 // walker run: one closed-loop trial. With no reflex switched on it runs open loop
-// (CPG only).
+// (CPG only); with no option at all, the learned walk at its own speed.
 #include <cmath>
 #include <iostream>
 
 #include "core/config_reader.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
-#include "experiments/trial_options.hpp"
-#include "experiments/trial_setup.hpp"
+#include "experiments/setup_options.hpp"
+#include "core/gait_file.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
 
@@ -15,54 +15,37 @@ namespace walker {
 
 int cmd_run(const Args& argv) {
   std::vector<OptionSpec> specs = {
-      OptionSpec::text("config", "", "JSON file with condition/reflexes/variants/gains (CLI options override it)"),
+      OptionSpec::text("config", "", "a setup file, FILE or FILE#/json/pointer (options given here override it)"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
       OptionSpec::text("record", "", "write the time series to this CSV file"),
-      OptionSpec::flag("json", "print the TrialResult as JSON"),
-      OptionSpec::number({"control_dt_s", "s", TrialOptions{}.control_dt_s, 1e-4, 0.1, "controller step"})};
-  for (const auto& p : condition_param_specs()) specs.push_back(OptionSpec::number(p));
-  for (const auto& name : reflex_switch_names()) specs.push_back(OptionSpec::flag(name, "switch on " + name));
-  for (const char* v : {"ankle_variant", "knee_variant", "sagittal_signal", "torso_signal"})
-    specs.push_back(OptionSpec::text(v, "", "eq15|eq16|eq17, eq18|eq20|eq21, com|cop, tilt|rate"));
-  for (const auto& p : reflex_param_specs()) specs.push_back(OptionSpec::number(p));
-  specs.push_back(OptionSpec::number({"alpha_plus_beta_rad", "rad", 0.0, 0.0, 1.0, "turning, alpha/beta = 0.13/0.11"}));
-  specs = concat(specs, physics_options());
+      OptionSpec::flag("json", "print the setup and the result as JSON (the setup reads back with --config)")};
+  specs = concat(specs, setup_options());
   const CliArgs args(argv, specs);
   if (print_help_if_asked(args, "walker run [options]",
-                          "Run one trial: CPG (learned walk) + the reflexes switched on, under one\n"
-                          "condition, until a fall or duration_s. Gains are in thesis units.",
+                          "Run one trial: the CPG (learned walk) plus the reflexes switched on, under one\n"
+                          "condition, until a fall or duration_s. Gains are in thesis units. Every\n"
+                          "option below is a setting of the one setup schema (sim/trial_setup.hpp).",
                           specs))
     return 0;
   TrialSetup setup;
-  if (!args.text("config").empty()) {
-    ConfigReader cfg = ConfigReader::from_file(args.text("config"));
-    setup = read_trial_setup(cfg);
-    cfg.finish();
-  }
+  if (!args.text("config").empty()) setup = read_setup_file(args.text("config"));
+  apply_setup_options(args, setup);
+  require_effective(setup);
   try {
-    for (const auto& p : condition_param_specs())
-      if (args.has(p.name)) apply_value(setup, p.name, args.number(p.name));
-    for (const auto& p : reflex_param_specs())
-      if (args.has(p.name)) apply_value(setup, p.name, args.number(p.name));
-    for (const auto& name : reflex_switch_names())
-      if (args.flag(name)) apply_value(setup, name, 1.0);
-    if (args.has("alpha_plus_beta_rad")) apply_value(setup, "alpha_plus_beta_rad", args.number("alpha_plus_beta_rad"));
-    for (const char* v : {"ankle_variant", "knee_variant", "sagittal_signal", "torso_signal"})
-      if (args.has(v)) apply_variant(setup, v, args.text(v));
+    setup.steps_per_control();
   } catch (const std::invalid_argument& e) {
-    throw UsageError(e.what());
+    throw UsageError(std::string("--") + e.what());
   }
-  TrialOptions options = default_trial_options();
-  if (args.has("dt_s") || args.has("stepper")) options.physics = read_physics(args);
-  options.control_dt_s = args.number("control_dt_s");
-  options.record = !args.text("record").empty();
+  const std::string record_path = args.text("record");
+  if (!record_path.empty()) require_writable_parent(record_path, "--record");
+  RecordOptions record;
+  record.record = !record_path.empty();
   const auto gait = load_gait(args.text("gait"));
-  const TrialResult r = run_trial(hoap2_model(), gait, setup.condition, setup.gains, options);
-  if (r.recording) write_text_atomic(args.text("record"), recording_csv(*r.recording));
+  const TrialResult r = run_trial(hoap2_model(), gait, setup, record);
+  if (r.recording) write_text_atomic(record_path, recording_csv(*r.recording));
   if (args.flag("json")) {
     nlohmann::ordered_json j;
-    j["setup"] = to_json(setup);
-    j["physics"] = to_json(options.physics);
+    j["setup"] = setup.to_json();
     j["result"] = to_json(r);
     std::cout << j.dump(2) << "\n";
   } else {

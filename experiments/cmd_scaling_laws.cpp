@@ -21,10 +21,11 @@
 #include "core/svg_plot.hpp"
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
+#include "experiments/setup_options.hpp"
 #include "experiments/gain_objective.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/table_runner.hpp"
-#include "experiments/trial_options.hpp"
+#include "core/gait_file.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 #include "search/scaling_fit.hpp"
@@ -68,18 +69,19 @@ struct Settings {
   double search_duration_s = 30.0, final_duration_s = 60.0;
   std::vector<double> search_phases = {0.0, 3.14159};  // both feet first: robust, not lucky, gains
   std::vector<double> check_phases = {0.5, 1.5, 2.5, 3.5, 4.5};
+  TrialSetup model;  // the model settings of the command line
 };
 
-TrialSetup base_setup() {
-  TrialSetup s;
-  s.gains.ankle_on = s.gains.knee_on = s.gains.sagittal_on = true;  // eq. 17, eq. 20, eq. 25 (CoM): the defaults
+TrialSetup base_setup(const Settings& st) {
+  TrialSetup s = st.model;
+  for (const char* reflex : {"ankle", "knee", "sagittal"}) s.set(reflex, 1.0);  // eq. 17, eq. 20, eq. 25: the defaults
   return s;
 }
 
 GainSearchSpec make_spec(const Settings& st, double speed, std::uint64_t seed) {
   GainSearchSpec spec;
-  spec.base = base_setup();
-  spec.base.condition.speed = speed;
+  spec.base = base_setup(st);
+  spec.base.set("speed", speed);
   spec.conditions = condition_product({{"start_phase_rad", st.search_phases}});
   spec.space = parse_search_space(kSpace);
   spec.search_duration_s = st.search_duration_s;
@@ -131,17 +133,17 @@ struct FixedStats {
 
 std::vector<TrialSetup> fixed_setups(const FixedGains& f, const Settings& st) {
   std::vector<TrialSetup> out;
-  TrialSetup s = base_setup();
-  s.condition.speed = f.speed;
-  s.condition.duration_s = st.final_duration_s;
+  TrialSetup s = base_setup(st);
+  s.set("speed", f.speed);
+  s.set("duration_s", st.final_duration_s);
   s = setup_with(s, f.gains);
   for (double ph : st.search_phases) {
     out.push_back(s);
-    out.back().condition.start_phase_rad = ph;
+    out.back().set("start_phase_rad", ph);
   }
   for (double ph : st.check_phases) {
     out.push_back(s);
-    out.back().condition.start_phase_rad = ph;
+    out.back().set("start_phase_rad", ph);
   }
   return out;
 }
@@ -153,7 +155,7 @@ FixedStats fixed_stats(const std::vector<TrialSetup>& setups, const std::vector<
   std::size_t walks = 0;
   for (std::size_t i = 0; i < st.search_phases.size() + st.check_phases.size(); ++i) {
     const TrialResult& r = all[first + i];
-    const double sc = gain_score(r, setups[first + i].condition, score);
+    const double sc = gain_score(r, setups[first + i].condition(), score);
     if (i < st.search_phases.size()) {
       s.finals.push_back(r);
       s.final_scores.push_back(sc);
@@ -454,7 +456,7 @@ int cmd_scaling_laws(const Args& argv) {
       OptionSpec::flag("quick", "smoke version: budget 6, speeds 1.0 and 1.1, 2 seeds, 3 s / 4 s trials, one search phase, held-out 1.05"),
       OptionSpec::flag("no_figure", "skip the SVG figure"),
       OptionSpec::flag("quiet", "no progress on stderr")};
-  specs = concat(specs, physics_options());
+  specs = concat(specs, setup_options(model_sections()));
   const CliArgs args(argv, specs);
   if (print_help_if_asked(
           args, "walker scaling-laws [options]",
@@ -515,8 +517,8 @@ int cmd_scaling_laws(const Args& argv) {
 
   TrialContext ctx;
   ctx.gait = load_gait(args.text("gait"));
-  ctx.options = default_trial_options();
-  if (args.has("dt_s") || args.has("stepper") || args.has("quick_step_iterations")) ctx.options.physics = read_physics(args);
+  apply_setup_options(args, st.model, model_sections());
+  require_effective(st.model);
   const int threads = resolve_thread_count(st.threads);
   const auto t0 = std::chrono::steady_clock::now();
 
@@ -627,7 +629,7 @@ int cmd_scaling_laws(const Args& argv) {
   settings["fit_criterion"] =
       "an optimum enters the fits when its winner walks all of final_duration_s at every search phase";
   settings["law_prediction"] = "power law and thesis-form gains at a held-out speed are clamped into the search space";
-  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(ctx.options.physics),
+  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(st.model.physics()),
                                                  st.first_seed, threads));
   std::string command = "walker scaling-laws";
   for (const auto& a : argv) command += " " + a;
@@ -661,7 +663,7 @@ int cmd_scaling_laws(const Args& argv) {
     e["evaluations"] = o.optimization.evaluations;
     nlohmann::ordered_json first_walk = nullptr;
     for (std::size_t i = 0; i < o.optimization.history.size(); ++i)
-      if (o.optimization.history[i].status == "ok") {
+      if (o.optimization.history[i].status == to_string(TrialStatus::walking)) {
         first_walk = i + 1;
         break;
       }

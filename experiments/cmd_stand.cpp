@@ -4,6 +4,7 @@
 
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
+#include "experiments/setup_options.hpp"
 #include "search/result_table.hpp"
 #include "sim/stand.hpp"
 
@@ -14,7 +15,7 @@ int cmd_stand(const Args& argv) {
                              OptionSpec::number({"gravity_mps2", "m/s^2", 9.81, 0.1, 50, "gravity magnitude"}),
                              OptionSpec::number({"slope_deg", "deg", 0.0, -30, 30, "gravity tilt in the sagittal plane"}),
                              OptionSpec::flag("json", "print the result as JSON")},
-                            physics_options());
+                            setup_options({"physics"}));
   const CliArgs args(argv, specs);
   if (print_help_if_asked(args, "walker stand [options]",
                           "Stand still in the walk's crouch and report total mass and the eight sole\n"
@@ -25,7 +26,7 @@ int cmd_stand(const Args& argv) {
   o.seconds = args.number("seconds");
   o.gravity_mps2 = args.number("gravity_mps2");
   o.slope_rad = args.number("slope_deg") * M_PI / 180.0;
-  const PhysicsSettings physics = read_physics(args);
+  const PhysicsSettings physics = physics_from_args(args);
   const StandResult r = run_stand(hoap2_model(), physics, o);
   if (args.flag("json")) {
     nlohmann::ordered_json j;

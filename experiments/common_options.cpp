@@ -1,25 +1,10 @@
 #include "experiments/common_options.hpp"
 
+#include <unistd.h>
+
+#include <filesystem>
+
 namespace walker {
-
-std::vector<OptionSpec> physics_options() {
-  const PhysicsSettings defaults;
-  return {OptionSpec::number({"dt_s", "s", defaults.dt_s, 1e-5, 0.05, "physics step"}),
-          OptionSpec::text("stepper", to_string(defaults.stepper), "world_step or quick_step"),
-          OptionSpec::number({"quick_step_iterations", "1", 20, 1, 1000, "iterations of dWorldQuickStep"})};
-}
-
-PhysicsSettings read_physics(const CliArgs& args) {
-  PhysicsSettings p;
-  p.dt_s = args.number("dt_s");
-  p.quick_step_iterations = static_cast<int>(args.number("quick_step_iterations"));
-  try {
-    p.stepper = stepper_from_string(args.text("stepper"));
-  } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--stepper: ") + e.what());
-  }
-  return p;
-}
 
 bool print_help_if_asked(const CliArgs& args, const std::string& usage, const std::string& summary,
                          const std::vector<OptionSpec>& specs) {
@@ -31,6 +16,17 @@ bool print_help_if_asked(const CliArgs& args, const std::string& usage, const st
 std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<OptionSpec>& b) {
   a.insert(a.end(), b.begin(), b.end());
   return a;
+}
+
+void require_writable_parent(const std::string& path, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (path.empty()) throw UsageError(option + ": empty path");
+  const fs::path p(path);
+  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  std::error_code ec;
+  if (fs::is_directory(p, ec)) throw UsageError(option + ": '" + path + "' is a folder, not a file");
+  if (!fs::is_directory(parent, ec)) throw UsageError(option + ": folder '" + parent.string() + "' does not exist");
+  if (::access(parent.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + parent.string() + "' is not writable");
 }
 
 }  // namespace walker

@@ -10,7 +10,6 @@
 #include <sstream>
 #include <stdexcept>
 
-#include "core/reflex_gains.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
@@ -109,12 +108,9 @@ bool is_searchable_name(const std::string& name, double* min_value, double* max_
     if (max_value) *max_value = hi;
     return true;
   };
-  for (const ParamSpec& p : reflex_param_specs())
-    if (p.name == name) return give(p.min_value, p.max_value);
-  for (const ParamSpec& p : condition_param_specs())
-    if (p.name == name && (name == "speed" || name == "amplitude")) return give(p.min_value, p.max_value);
-  if (name == "alpha_plus_beta_rad") return give(0.0, 1.0);  // as walker run's option
-  return false;
+  const Setting* s = trial_registry()->find(name);
+  if (!s || s->kind != SettingKind::number || s->integer || name == "duration_s") return false;
+  return give(s->min_value, s->max_value);
 }
 
 ParameterSpace parse_search_space(const std::string& text) {
@@ -129,7 +125,7 @@ ParameterSpace parse_search_space(const std::string& text) {
     d.name = f[0];
     double lo_allowed = 0.0, hi_allowed = 0.0;
     if (!is_searchable_name(d.name, &lo_allowed, &hi_allowed))
-      fail("unknown name '" + d.name + "' (a gain of walker run --help, alpha_plus_beta_rad, amplitude or speed)");
+      fail("unknown name '" + d.name + "' (a number setting of walker run --help other than duration_s)");
     if (!parse_double(f[1], d.lower)) fail("lower bound '" + f[1] + "' is not a finite number");
     if (!parse_double(f[2], d.upper)) fail("upper bound '" + f[2] + "' is not a finite number");
     if (f.size() == 4) {
@@ -162,7 +158,7 @@ std::vector<double> parse_number_list(const std::string& text) {
 
 TrialSetup setup_with(const TrialSetup& base, const ParamRow& values) {
   TrialSetup s = base;
-  for (const auto& [name, v] : values.values) apply_value(s, name, v);
+  for (const auto& [name, v] : values.values) s.set(name, v);
   return s;
 }
 
@@ -170,10 +166,10 @@ EvaluateFn make_trial_objective(TrialSetup base, ScoreSettings score, TrialConte
   if (!context.gait) throw std::invalid_argument("trial objective: no gait");
   return [base = std::move(base), score, context = std::move(context)](const ParamRow& row, std::size_t) {
     const TrialSetup s = setup_with(base, row);
-    const TrialResult r = run_trial(hoap2_model(), context.gait, s.condition, s.gains, context.options);
+    const TrialResult r = run_trial(hoap2_model(), context.gait, s);
     Evaluation e;
-    e.score = gain_score(r, s.condition, score);
-    e.status = r.status == TrialStatus::walking ? "ok" : to_string(r.status);
+    e.score = gain_score(r, s.condition(), score);
+    e.status = to_string(r.status);
     nlohmann::json d;
     put_number(d, "walk_time_s", r.walk_time_s);
     put_number(d, "distance_m", r.distance_m);
@@ -191,6 +187,7 @@ EvaluateFn make_gain_objective(const TrialSetup& base, const std::vector<ParamRo
   MultiConditionOptions m;
   m.aggregate = aggregate;
   m.threads = threads;
+  m.good_status = to_string(TrialStatus::walking);
   return make_multi_condition_objective(make_trial_objective(base, score, context), conditions, m);
 }
 
@@ -219,7 +216,7 @@ std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const
   for (std::ptrdiff_t i = 0; i < static_cast<std::ptrdiff_t>(setups.size()); ++i) {
     try {
       const TrialSetup& s = setups[static_cast<std::size_t>(i)];
-      out[static_cast<std::size_t>(i)] = run_trial(hoap2_model(), context.gait, s.condition, s.gains, context.options);
+      out[static_cast<std::size_t>(i)] = run_trial(hoap2_model(), context.gait, s);
     } catch (...) {
 #pragma omp critical(walker_run_trials)
       if (!failure) failure = std::current_exception();
@@ -234,10 +231,10 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   if (spec.conditions.empty()) throw std::invalid_argument("gain search: no conditions");
   if (!(spec.search_duration_s > 0.0) || !(spec.final_duration_s > 0.0))
     throw std::invalid_argument("gain search: durations must be > 0");
-  Condition probe;
   for (const ParamRow& c : spec.conditions)
     for (const auto& [name, v] : c.values) {
-      if ((!condition_value_by_name(probe, name) && name != "backwards") || name == "duration_s")
+      const Setting* cs = trial_registry()->find(name);
+      if (!cs || cs->section != "condition" || name == "duration_s")
         throw std::invalid_argument("gain search: '" + name + "' is not a condition value");
       for (const Dimension& d : spec.space.dimensions())
         if (d.name == name) throw std::invalid_argument("'" + name + "' is both searched and set by a condition");
@@ -246,7 +243,7 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   GainSearchOutcome out;
   // --- 1. The search, at the (cheaper) search duration.
   TrialSetup search_base = spec.base;
-  search_base.condition.duration_s = spec.search_duration_s;
+  search_base.set("duration_s", spec.search_duration_s);
   const EvaluateFn objective =
       make_gain_objective(search_base, spec.conditions, spec.score, spec.aggregate, context, spec.optimizer.threads);
   out.optimization = optimize(spec.space, objective, spec.optimizer);
@@ -274,7 +271,7 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     out.finalists.push_back(std::move(f));
   }
   TrialSetup final_base = spec.base;
-  final_base.condition.duration_s = spec.final_duration_s;
+  final_base.set("duration_s", spec.final_duration_s);
   const std::size_t K = spec.conditions.size(), P = spec.check_phases_rad.size();
   std::vector<TrialSetup> setups;
   for (const Finalist& f : out.finalists)
@@ -286,7 +283,7 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     double sum = 0.0, worst = 0.0;
     for (std::size_t k = 0; k < K; ++k) {
       const TrialResult& r = finals[fi * K + k];
-      const double sc = gain_score(r, setups[fi * K + k].condition, spec.score);
+      const double sc = gain_score(r, setups[fi * K + k].condition(), spec.score);
       f.final_trials.push_back(r);
       sum += sc;
       worst = k == 0 ? sc : std::min(worst, sc);
@@ -299,7 +296,7 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   out.best_search_score = w.search_score;
   out.best_final_score = w.final_score;
   const TrialSetup best_setup = setup_with(final_base, w.params);
-  out.best_gains = best_setup.gains;
+  out.best_setup = best_setup;
 
   // --- 3. Re-evaluation of the winner at other start phases (not used to choose it), once
   // per group of conditions that differ in more than their start phase.
@@ -320,7 +317,7 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   for (std::size_t k : group_first)
     for (double ph : spec.check_phases_rad) {
       TrialSetup s = setup_with(best_setup, spec.conditions[k]);
-      s.condition.start_phase_rad = ph;
+      s.set("start_phase_rad", ph);
       checks.push_back(s);
     }
   const std::vector<TrialResult> checked = run_trials(checks, context, spec.optimizer.threads);
@@ -331,15 +328,15 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     ConditionOutcome co;
     co.condition = spec.conditions[k];
     co.check_condition = without_phase(spec.conditions[k]);
-    co.resolved = setups[out.winner * K + k].condition;
+    co.resolved = setups[out.winner * K + k];
     co.final_trial = w.final_trials[k];
-    co.final_score = gain_score(co.final_trial, co.resolved, spec.score);
+    co.final_score = gain_score(co.final_trial, co.resolved.condition(), spec.score);
     out.final_walks = out.final_walks && co.final_trial.status == TrialStatus::walking;
     if (checked_here[k])
       for (std::size_t p = 0; p < P; ++p, ++next) {
         const TrialResult& r = checked[next];
         co.phase_trials.push_back(r);
-        co.phase_scores.push_back(gain_score(r, checks[next].condition, spec.score));
+        co.phase_scores.push_back(gain_score(r, checks[next].condition(), spec.score));
         out.phase_walks += r.status == TrialStatus::walking ? 1 : 0;
         ++out.phase_trial_count;
       }
@@ -390,7 +387,7 @@ nlohmann::ordered_json to_json(const GainSearchOutcome& o, const GainSearchSpec&
   nlohmann::ordered_json conds = nlohmann::ordered_json::array();
   for (const ParamRow& c : spec.conditions) conds.push_back(c.to_json());
   j["conditions"] = std::move(conds);
-  j["base"] = to_json(spec.base);
+  j["base"] = spec.base.to_json();
   nlohmann::ordered_json obj = to_json(spec.score);
   obj["aggregate"] = to_string(spec.aggregate);
   obj["search_duration_s"] = spec.search_duration_s;
@@ -413,7 +410,7 @@ nlohmann::ordered_json to_json(const GainSearchOutcome& o, const GainSearchSpec&
   // First evaluation whose every condition walked the whole search duration (null: none).
   nlohmann::ordered_json first_walk = nullptr;
   for (std::size_t i = 0; i < r.history.size(); ++i)
-    if (r.history[i].status == "ok") {
+    if (r.history[i].status == to_string(TrialStatus::walking)) {
       first_walk = i + 1;
       break;
     }
@@ -438,7 +435,7 @@ nlohmann::ordered_json to_json(const GainSearchOutcome& o, const GainSearchSpec&
 
   nlohmann::ordered_json best;
   best["params"] = o.best.to_json();
-  best["gains"] = plain(nlohmann::ordered_json(to_json(o.best_gains)));
+  best["setup"] = o.best_setup.to_json();
   put_number(best, "search_score", o.best_search_score);
   put_number(best, "final_score", o.best_final_score);
   best["final_walks"] = o.final_walks;
@@ -446,7 +443,7 @@ nlohmann::ordered_json to_json(const GainSearchOutcome& o, const GainSearchSpec&
   for (const ConditionOutcome& c : o.per_condition) {
     nlohmann::ordered_json e;
     e["condition"] = c.condition.to_json();
-    e["resolved_condition"] = plain(nlohmann::ordered_json(to_json(c.resolved)));
+    e["setup"] = c.resolved.to_json();
     put_number(e, "score", c.final_score);
     e["trial"] = to_json(c.final_trial);
     per.push_back(std::move(e));

@@ -32,7 +32,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/gait_file.hpp"
-#include "experiments/trial_setup.hpp"
+#include "sim/trial_setup.hpp"
 #include "search/evaluator.hpp"
 #include "search/multi_condition.hpp"
 #include "search/optimizer.hpp"
@@ -76,8 +76,8 @@ inline double gain_score(const TrialResult& r, const Condition& c, const ScoreSe
 std::string score_formula(const ScoreSettings& s);
 nlohmann::ordered_json to_json(const ScoreSettings& s);
 
-// Names a search dimension may have: every gain of reflex_param_specs, and
-// alpha_plus_beta_rad, amplitude, speed. Returns its allowed range (the spec's).
+// Names a search dimension may have: every number setting of the trial registry except
+// duration_s (the search sets it). Returns its allowed range (the setting's).
 bool is_searchable_name(const std::string& name, double* min_value = nullptr, double* max_value = nullptr);
 
 // "B_ankle:0.001:3:log,B_knee:10:1000:log" -> dimensions (scale optional, default linear).
@@ -91,14 +91,13 @@ std::vector<double> parse_number_list(const std::string& text);
 // Everything a trial needs besides the setup; shared read-only by all threads.
 struct TrialContext {
   std::shared_ptr<const LearnedGait> gait;
-  TrialOptions options;
 };
 
 // A setup with the named values applied (apply_value; throws std::invalid_argument).
 TrialSetup setup_with(const TrialSetup& base, const ParamRow& values);
 
 // One trial per row: the row's values (gains, condition values) are applied to `base`,
-// the trial is run and scored. Status "ok" (walked the whole duration), "fell" or
+// the trial is run and scored. Status the trial's: "walking" (the whole duration), "fell" or
 // "diverged"; detail = {walk_time_s, distance_m, tilt_rms_rad, turn_radius_m, fall_cause}.
 EvaluateFn make_trial_objective(TrialSetup base, ScoreSettings score, TrialContext context);
 
@@ -133,7 +132,7 @@ struct ConditionOutcome {
   ParamRow check_condition;            // `condition` without its start phase
   // The check phases run once per group of conditions that differ only in start phase:
   // the group's first condition holds them, the others none.
-  Condition resolved;                  // the condition the final trial ran (final duration)
+  TrialSetup resolved;                 // the setup the final trial ran (final duration)
   TrialResult final_trial;
   double final_score = 0.0;
   std::vector<TrialResult> phase_trials;  // one per check phase
@@ -153,7 +152,7 @@ struct GainSearchOutcome {
   std::vector<Finalist> finalists;     // in search-score order
   std::size_t winner = 0;              // index into finalists: highest final score (ties: earliest)
   ParamRow best;                       // finalists[winner].params
-  ReflexGains best_gains;              // base gains with `best` applied
+  TrialSetup best_setup;               // base with `best` applied, at the final duration
   double best_search_score = 0.0;
   double best_final_score = 0.0;
   std::vector<ConditionOutcome> per_condition;

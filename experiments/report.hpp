@@ -7,17 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "experiments/findings.hpp"
+
 namespace walker {
-
-struct Finding {
-  std::string claim;      // the thesis's words, paraphrased, with its section
-  std::string verdict;    // "holds", "does not hold", "not run"
-  std::string evidence;   // our numbers
-};
-
-using TablesById = std::map<std::string, nlohmann::ordered_json>;
-
-std::vector<Finding> check_findings(const TablesById& tables);
 
 // Writes the SVG figures into figures_dir; returns their file names (relative).
 std::vector<std::string> write_report_figures(const TablesById& tables, const std::string& figures_dir);

@@ -5,23 +5,20 @@
 #include <limits>
 
 #include "experiments/progress.hpp"
+#include "experiments/run_identity.hpp"
 #include "search/result_table.hpp"
 #include "search/scaling_fit.hpp"
 #include "search/sweep_runner.hpp"
 #include "search/trial_json.hpp"
 #include "sim/stand.hpp"
+#include "sim/trial.hpp"
 
 namespace walker {
-
-void apply_thesis_scaling_law(TrialSetup& s, double x) {
-  s.gains.B_ankle_bis = 0.1 * x * x;
-  s.gains.B_ankle = 0.1 * x * x * x;
-  s.gains.B_knee = std::pow(500.0, 1.0 / (x * x));
-}
 
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+using ojson = nlohmann::ordered_json;
 
 struct Job {
   int spec = 0;
@@ -34,7 +31,7 @@ struct Job {
   double stand_seconds = 0.0;
 };
 
-nlohmann::json plain(const nlohmann::ordered_json& j) { return nlohmann::json::parse(j.dump()); }
+nlohmann::json plain(const ojson& j) { return nlohmann::json::parse(j.dump()); }
 
 // A number from a result detail; NaN when absent or null (a non-finite value).
 double number_in(const nlohmann::json& detail, const std::string& key) {
@@ -47,25 +44,26 @@ std::vector<double> quick_grid(const std::vector<double>& g) {
   return {g.front(), g[g.size() / 2], g.back()};
 }
 
-Evaluation evaluate(const Job& job, const Hoap2Model& model, const std::shared_ptr<const LearnedGait>& gait,
-                    const TrialOptions& options) {
+Evaluation evaluate(const Job& job, const Hoap2Model& model, const std::shared_ptr<const LearnedGait>& gait) {
   Evaluation e;
   if (job.stand) {
     StandOptions so;
     so.seconds = job.stand_seconds;
     so.pose_rad = job.pose_rad;
-    const StandResult r = run_stand(model, options.physics, so);
-    nlohmann::ordered_json d;
+    so.gravity_mps2 = job.setup.number("gravity_mps2");
+    so.slope_rad = job.setup.number("slope_deg") * M_PI / 180.0;
+    const StandResult r = run_stand(model, job.setup.physics(), so);
+    ojson d;
     put_number(d, "sum_force_N", r.sum_force_N);
     for (int k = 0; k < 8; ++k) put_number(d, "S" + std::to_string(k), r.sole_force_N[k]);
     put_number(d, "weight_N", r.weight_N);
     put_number(d, "com_z_m", r.com_z_m);
     e.detail = plain(d);
     e.score = r.sum_force_N;
-    e.status = r.finite ? "ok" : "diverged";
+    e.status = r.finite ? "standing" : "diverged";
     return e;
   }
-  const TrialResult r = run_trial(model, gait, job.setup.condition, job.setup.gains, options);
+  const TrialResult r = run_trial(model, gait, job.setup);
   e.detail = plain(to_json(r));
   e.score = r.walk_time_s;
   e.status = to_string(r.status);
@@ -73,9 +71,9 @@ Evaluation evaluate(const Job& job, const Hoap2Model& model, const std::shared_p
 }
 
 // Walk time as the thesis reports it: a number, or "inf" when still walking at the end.
-nlohmann::ordered_json walk_time_cell(const Evaluation& e) {
+ojson walk_time_cell(const Evaluation& e) {
   if (e.status == "walking") return "inf";
-  return e.detail.contains("walk_time_s") ? nlohmann::ordered_json(e.detail["walk_time_s"]) : nlohmann::ordered_json(nullptr);
+  return e.detail.contains("walk_time_s") ? ojson(e.detail["walk_time_s"]) : ojson(nullptr);
 }
 
 double as_number(const nlohmann::json& v, double inf_value) {
@@ -84,9 +82,8 @@ double as_number(const nlohmann::json& v, double inf_value) {
   return kNaN;
 }
 
-// The best frequency for one gravity: among the speeds that walk the whole trial, the
-// one with the smallest tilt (roll^2 + pitch^2 RMS); if none does, the longest walk.
-// Documented in REPORT.md.
+// The best frequency for one gravity: among the speeds that walk the whole trial, the one with
+// the smallest tilt (roll^2 + pitch^2 RMS); if none does, the longest walk. (REPORT.md.)
 std::pair<double, int> best_frequency(const std::vector<double>& grid, const std::vector<const Evaluation*>& evals) {
   int best = -1;
   double best_key = -1e300;
@@ -105,25 +102,61 @@ std::pair<double, int> best_frequency(const std::vector<double>& grid, const std
   return {best >= 0 ? grid[best] : kNaN, best};
 }
 
+double median(std::vector<double> v) {
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n == 0 ? kNaN : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// The row's values as the file wrote them: numbers, booleans, choice names.
+ojson values_json(const SpecRow& row) {
+  ojson out = ojson::object();
+  for (const auto& [name, v] : row.values) {
+    const Setting& s = *trial_registry()->find(name);
+    if (s.kind == SettingKind::number) out[name] = v;
+    else if (s.kind == SettingKind::flag) out[name] = v != 0.0;
+    else out[name] = setting_value_text(s, v);
+  }
+  return out;
+}
+
+// One repeat's summary: enough for medians of any result field and for a replay.
+ojson repeat_json(const Evaluation& e, double start_phase_rad, const std::string& measure) {
+  ojson r;
+  r["start_phase_rad"] = start_phase_rad;
+  r["status"] = e.status;
+  r["walk_time_s"] = walk_time_cell(e);
+  for (const char* key : {"distance_m", "turn_radius_m", "cop_variance_N2"})
+    r[key] = e.detail.contains(key) ? ojson(e.detail[key]) : ojson(nullptr);
+  if (e.detail.contains("fall_cause")) r["fall_cause"] = e.detail["fall_cause"];
+  if (!r.contains(measure)) r[measure] = e.detail.contains(measure) ? ojson(e.detail[measure]) : ojson(nullptr);
+  return r;
+}
+
 }  // namespace
+
+int repeats_for(const ExperimentSpec& spec, const TableRunOptions& o) {
+  if (o.repeats > 0) return o.repeats;
+  if (o.quick) return 1;
+  return spec.repeats > 0 ? spec.repeats : 3;
+}
 
 TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohmann::json& thesis_tables,
                           std::shared_ptr<const LearnedGait> gait, const TableRunOptions& o) {
-  // 1. Flatten every row (and grid point) of every spec into jobs.
+  // 1. Flatten every row (and grid point, and repeat) of every spec into jobs.
   std::vector<Job> jobs;
   std::vector<ParamRow> rows;
   std::vector<std::vector<double>> grids(specs.size());
-  const int repeats = o.quick ? 1 : std::max(1, o.repeats);
   for (size_t si = 0; si < specs.size(); ++si) {
     const ExperimentSpec& s = specs[si];
+    const int repeats = repeats_for(s, o);
     grids[si] = o.quick ? quick_grid(s.frequency_grid) : s.frequency_grid;
     for (size_t ri = 0; ri < s.rows.size(); ++ri) {
       Job job;
       job.spec = static_cast<int>(si);
       job.row = static_cast<int>(ri);
-      job.setup = s.rows[ri].setup;
-      if (o.quick) job.setup.condition.duration_s = std::min(job.setup.condition.duration_s, s.quick_duration_s);
-      if (s.kind == SpecKind::scaling_law) apply_thesis_scaling_law(job.setup, job.setup.condition.speed);
+      job.setup = row_setup(s, ri, o.model);
+      if (o.quick) job.setup.set("duration_s", std::min(job.setup.number("duration_s"), s.quick_duration_s));
       ParamRow pr;
       pr.values = {{"spec", static_cast<double>(si)}, {"row", static_cast<double>(ri)}};
       for (const auto& v : s.rows[ri].values) pr.values.push_back(v);
@@ -133,27 +166,25 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
         for (int d = 0; d < kDofCount; ++d)
           if (s.rows[ri].pose_set[d]) job.pose_rad[d] = s.rows[ri].pose_rad[d];
         job.stand_seconds = o.quick ? std::min(1.0, s.rows[ri].stand_seconds) : s.rows[ri].stand_seconds;
-      }
-      if (s.kind == SpecKind::best_frequency) {
+        jobs.push_back(job);
+        rows.push_back(pr);
+      } else if (s.kind == SpecKind::best_frequency) {
         for (size_t gi = 0; gi < grids[si].size(); ++gi) {
           Job g = job;
           g.grid = static_cast<int>(gi);
-          g.setup.condition.speed = grids[si][gi];
+          g.setup.set("speed", grids[si][gi]);
           ParamRow gp = pr;
           gp.values.push_back({"speed", grids[si][gi]});
           jobs.push_back(g);
           rows.push_back(gp);
         }
-      } else if (s.kind == SpecKind::stand) {
-        jobs.push_back(job);
-        rows.push_back(pr);
       } else {
         for (int k = 0; k < repeats; ++k) {
           Job rj = job;
           rj.repeat = k;
-          rj.setup.condition.start_phase_rad += 2.0 * M_PI * k / repeats;
+          rj.setup.set("start_phase_rad", job.setup.number("start_phase_rad") + 2.0 * M_PI * k / repeats);
           ParamRow rp = pr;
-          rp.values.push_back({"start_phase_rad", rj.setup.condition.start_phase_rad});
+          rp.values.push_back({"start_phase_rad", rj.setup.number("start_phase_rad")});
           jobs.push_back(rj);
           rows.push_back(rp);
         }
@@ -164,20 +195,22 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   // 2. Evaluate in parallel (deterministic results, checkpointed).
   nlohmann::json spec_id = nlohmann::json::array();
   for (const auto& s : specs) spec_id.push_back(s.source);
+  std::vector<const TrialSetup*> setups;
+  for (const Job& j : jobs) setups.push_back(&j.setup);
   RunOptions ro;
   ro.threads = o.threads;
   ro.checkpoint_path = o.checkpoint_path;
   ro.resume = o.resume;
   ro.overwrite = true;
-  ro.spec = {{"specs", spec_id}, {"quick", o.quick}, {"physics", plain(nlohmann::ordered_json(to_json(o.trial.physics)))},
-             {"control_dt_s", o.trial.control_dt_s}, {"repeats", repeats}};
+  ro.spec = {{"specs", spec_id}, {"quick", o.quick}};
+  ro.identity = run_identity(*gait, setups);
   std::unique_ptr<Progress> progress;
   if (o.show_progress) {
-    progress = std::make_unique<Progress>("reproduce", jobs.size());
+    progress = std::make_unique<Progress>(o.progress_label, jobs.size());
     ro.progress = [&](std::size_t, const Evaluation&, std::size_t, std::size_t) { progress->tick(); };
   }
   const Hoap2Model& model = hoap2_model();
-  const EvaluateFn fn = [&](const ParamRow&, std::size_t k) { return evaluate(jobs[k], model, gait, o.trial); };
+  const EvaluateFn fn = [&](const ParamRow&, std::size_t k) { return evaluate(jobs[k], model, gait); };
   const RunResult run = run_rows(rows, fn, ro);
   if (progress) progress->finish();
 
@@ -186,102 +219,95 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   out.jobs = jobs.size();
   out.evaluated = run.evaluated;
   out.resumed = run.resumed;
+  out.warnings = run.warnings;
+  out.identity = ro.identity;
   out.wall_time_s = run.wall_time_s;
-  std::vector<std::vector<std::vector<const Evaluation*>>> by_row(specs.size());
+  std::vector<std::vector<std::vector<size_t>>> by_row(specs.size());
   for (size_t si = 0; si < specs.size(); ++si) by_row[si].resize(specs[si].rows.size());
-  std::vector<std::vector<std::vector<double>>> phase_by_row(specs.size());
-  for (size_t si = 0; si < specs.size(); ++si) phase_by_row[si].resize(specs[si].rows.size());
-  for (size_t k = 0; k < jobs.size(); ++k) {
-    by_row[jobs[k].spec][jobs[k].row].push_back(&run.results[k]);
-    phase_by_row[jobs[k].spec][jobs[k].row].push_back(jobs[k].setup.condition.start_phase_rad);
-  }
+  for (size_t k = 0; k < jobs.size(); ++k) by_row[jobs[k].spec][jobs[k].row].push_back(k);
 
   for (size_t si = 0; si < specs.size(); ++si) {
     const ExperimentSpec& s = specs[si];
     const nlohmann::json* thesis = nullptr;
     for (const auto& t : thesis_tables)
-      if (t.at("id") == s.id) thesis = &t;
-    nlohmann::ordered_json table;
+      if (!s.thesis_table.empty() && t.at("id") == s.thesis_table) thesis = &t;
+    ojson table;
     table["id"] = s.id;
+    table["title"] = s.title;
     table["section"] = thesis ? thesis->value("section", "") : "";
     table["kind"] = to_string(s.kind);
     table["about"] = s.about;
     table["assumptions"] = s.assumptions;
     table["measure"] = s.measure;
-    table["thesis_key"] = s.thesis_key;
+    if (!s.thesis_table.empty()) table["thesis"] = {{"table", s.thesis_table}, {"key", s.thesis_key}};
     table["quick"] = o.quick;
-    table["base"] = plain(nlohmann::ordered_json(to_json(s.base)));
-    nlohmann::ordered_json out_rows = nlohmann::ordered_json::array();
+    table["repeats"] = s.kind == SpecKind::trials ? repeats_for(s, o) : 1;
+    table["swept"] = s.swept;
+    table["base"] = s.base;
+    ojson out_rows = ojson::array();
     std::vector<double> ours_v, thesis_v;
     int both_walk_on_known = 0, agree_walk_on = 0;
     for (size_t ri = 0; ri < s.rows.size(); ++ri) {
       const SpecRow& row = s.rows[ri];
-      nlohmann::ordered_json r;
+      const std::vector<size_t>& ks = by_row[si][ri];
+      const Job& first = jobs[ks.at(0)];
+      ojson r;
       r["row"] = ri;
-      if (!row.label.empty()) r["label"] = row.label;
-      nlohmann::ordered_json params;
-      for (const auto& [k, v] : row.values) params[k] = v;
-      if (s.kind == SpecKind::scaling_law) {
-        TrialSetup law = row.setup;
-        apply_thesis_scaling_law(law, law.condition.speed);
-        params["B_ankle_bis"] = law.gains.B_ankle_bis;
-        params["B_ankle"] = law.gains.B_ankle;
-        params["B_knee"] = law.gains.B_knee;
-      }
-      r["params"] = params;
+      r["label"] = row.label;
+      r["values"] = values_json(row);
+      // The exact setup of the row's first trial: walker run --config <table>#/rows/<i>/setup
+      // (the other repeats differ only in start_phase_rad, listed in "repeats").
+      r["setup"] = first.setup.to_json();
       const nlohmann::json thesis_row = thesis && ri < thesis->at("rows").size() ? thesis->at("rows")[ri] : nlohmann::json();
-      r["thesis"] = thesis_row;
-      nlohmann::json thesis_value = thesis_row.is_object() && thesis_row.contains(s.thesis_key) ? thesis_row[s.thesis_key]
-                                                                                              : nlohmann::json();
-      if (s.kind == SpecKind::scaling_law) thesis_value = "inf";  // the thesis claims the law walks up to x1.4
-      nlohmann::ordered_json ours_value;
-      const double trial_duration =
-          o.quick ? std::min(row.setup.condition.duration_s, s.quick_duration_s) : row.setup.condition.duration_s;
+      if (thesis) r["thesis"] = thesis_row;
+      nlohmann::json thesis_value = !row.thesis_value.is_null() ? row.thesis_value
+                                    : thesis_row.is_object() && thesis_row.contains(s.thesis_key) ? thesis_row[s.thesis_key]
+                                                                                                 : nlohmann::json();
+      ojson ours_value;
+      const double trial_duration = first.setup.number("duration_s");
+      r["trial_duration_s"] = trial_duration;
       if (s.kind == SpecKind::best_frequency) {
-        const auto [best, best_i] = best_frequency(grids[si], by_row[si][ri]);
-        ours_value = best_i >= 0 ? nlohmann::ordered_json(best) : nlohmann::ordered_json(nullptr);
-        nlohmann::ordered_json sweep = nlohmann::ordered_json::array();
+        std::vector<const Evaluation*> evals;
+        for (size_t k : ks) evals.push_back(&run.results[k]);
+        const auto [best, best_i] = best_frequency(grids[si], evals);
+        ours_value = best_i >= 0 ? ojson(best) : ojson(nullptr);
+        ojson sweep = ojson::array();
         for (size_t gi = 0; gi < grids[si].size(); ++gi) {
-          const Evaluation& e = *by_row[si][ri][gi];
-          sweep.push_back({{"speed", grids[si][gi]}, {"status", e.status}, {"walk_time", walk_time_cell(e)},
+          const Evaluation& e = *evals[gi];
+          sweep.push_back({{"speed", grids[si][gi]}, {"status", e.status}, {"walk_time_s", walk_time_cell(e)},
                            {"tilt_roll_rms_rad", number_or_null(number_in(e.detail, "tilt_roll_rms_rad"))},
                            {"tilt_pitch_rms_rad", number_or_null(number_in(e.detail, "tilt_pitch_rms_rad"))},
                            {"distance_m", number_or_null(number_in(e.detail, "distance_m"))}});
         }
         r["sweep"] = sweep;
-        r["status"] = best_i >= 0 ? by_row[si][ri][best_i]->status : "none";
+        r["status"] = best_i >= 0 ? evals[best_i]->status : "none";
       } else if (s.kind == SpecKind::stand) {
-        const Evaluation& e = *by_row[si][ri][0];
+        const Evaluation& e = run.results[ks.at(0)];
         r["status"] = e.status;
         r["result"] = e.detail;
         if (e.detail.contains(s.measure)) ours_value = e.detail[s.measure];
       } else {
         // Median over the start phases; "inf" when the median trial walks on.
-        const auto& evals = by_row[si][ri];
         std::vector<double> values;
         int on = 0;
-        nlohmann::ordered_json reps = nlohmann::ordered_json::array();
-        for (size_t k = 0; k < evals.size(); ++k) {
-          const Evaluation* e = evals[k];
-          const bool walking = e->status == "walking";
+        ojson reps = ojson::array();
+        for (size_t k : ks) {
+          const Evaluation& e = run.results[k];
+          const bool walking = e.status == "walking";
           on += walking ? 1 : 0;
-          reps.push_back({{"start_phase_rad", phase_by_row[si][ri][k]}, {"status", e->status},
-                          {"walk_time_s", walk_time_cell(*e)},
-                          {s.measure, e->detail.contains(s.measure) ? e->detail[s.measure] : nlohmann::json(nullptr)}});
-          const double v = s.measure == "walk_time_s" ? (walking ? trial_duration : e->score)
-                                                      : number_in(e->detail, s.measure);
+          reps.push_back(repeat_json(e, jobs[k].setup.number("start_phase_rad"), s.measure));
+          const double v = s.measure == "walk_time_s" ? (walking ? trial_duration : e.score) : number_in(e.detail, s.measure);
           if (std::isfinite(v)) values.push_back(v);
         }
-        r["status"] = on * 2 > static_cast<int>(evals.size()) ? "walking" : evals[0]->status;
-        r["walks_on_share"] = static_cast<double>(on) / evals.size();
+        const Evaluation& e0 = run.results[ks.at(0)];
+        r["status"] = on * 2 > static_cast<int>(ks.size()) ? "walking" : e0.status == "walking" ? "fell" : e0.status;
+        r["walks_on_share"] = static_cast<double>(on) / static_cast<double>(ks.size());
         r["repeats"] = reps;
-        r["result"] = evals[0]->detail;
+        r["result"] = e0.detail;
         if (!values.empty()) {
-          std::sort(values.begin(), values.end());
-          const size_t n = values.size();
-          const double median = n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-          if (s.measure == "walk_time_s" && median >= trial_duration) ours_value = "inf";
-          else ours_value = median;
+          const double m = median(values);
+          if (s.measure == "walk_time_s" && m >= trial_duration) ours_value = "inf";
+          else ours_value = m;
         }
       }
       r["compare"] = {{"thesis", thesis_value}, {"ours", ours_value}};
@@ -293,10 +319,10 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
         r["compare"]["agree_walks_on"] = thesis_on == ours_on;
         // Ranks: "inf" as the trial length, which is above every fall.
         thesis_v.push_back(as_number(thesis_value, 60.0));
-        ours_v.push_back(as_number(nlohmann::json::parse(ours_value.dump()), trial_duration));
+        ours_v.push_back(as_number(plain(ours_value), trial_duration));
       } else {
         const double tv = as_number(thesis_value, kNaN);
-        const double ov = as_number(nlohmann::json::parse(ours_value.dump()), kNaN);
+        const double ov = as_number(plain(ours_value), kNaN);
         if (std::isfinite(tv) && std::isfinite(ov)) {
           thesis_v.push_back(tv);
           ours_v.push_back(ov);
@@ -306,7 +332,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
       out_rows.push_back(r);
     }
     table["rows"] = out_rows;
-    nlohmann::ordered_json agreement;
+    ojson agreement;
     if (both_walk_on_known > 0) {
       agreement["walks_on_agreement_share"] = static_cast<double>(agree_walk_on) / both_walk_on_known;
       agreement["rows_compared"] = both_walk_on_known;

@@ -1,14 +1,16 @@
 #pragma once
-// Runs the specs of several thesis tables as one parallel job list (so that short and
-// long tables share the cores), with a resumable checkpoint, and returns one result
-// table per spec with the thesis's row beside each of ours.
+// Runs the specs of several tables (thesis tables or a user's sweep) as one parallel job
+// list, so that short and long tables share the cores, with a resumable checkpoint keyed on
+// everything the results depend on; returns one result table per spec, the thesis's row
+// beside each of ours where the spec names a thesis table.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/gait_file.hpp"
 #include "experiments/experiment_spec.hpp"
-#include "sim/trial.hpp"
+#include "search/checkpoint.hpp"
+#include "sim/trial_setup.hpp"
 
 namespace walker {
 
@@ -18,24 +20,29 @@ struct TableRunOptions {
   std::string checkpoint_path;   // empty: none
   bool resume = false;
   bool show_progress = true;
-  // Trials per row (trials and scaling_law kinds), at CPG start phases 2 pi k / repeats:
-  // a walk time near a stability boundary is one sample of a chaotic process, so the
-  // table reports the median and the share that walk on.
-  int repeats = 3;
-  TrialOptions trial = TrialOptions{};
+  std::string progress_label = "reproduce";
+  // Trials per row at CPG start phases 2 pi k / repeats: a walk time near a stability boundary
+  // is one sample of a chaotic process, so a table reports the median and the share that walk
+  // on. 0: the spec's own "repeats", else 3 (1 with quick).
+  int repeats = 0;
+  // The model every row runs on (readings, scales, controller, physics); rows are applied on it.
+  TrialSetup model;
 };
 
 struct TableRunOutput {
   std::vector<nlohmann::ordered_json> tables;  // one per spec, in the specs' order (no context yet)
   std::size_t jobs = 0, evaluated = 0, resumed = 0;
+  std::vector<std::string> warnings;           // from the checkpoint
+  RunIdentity identity;                        // what the checkpoint was keyed on
   double wall_time_s = 0.0;
 };
 
-// thesis_tables: the "tables" array of thesis_tables.json.
+// thesis_tables: the "tables" array of thesis_tables.json (may be empty for user sweeps).
+// Throws ConfigError for a row that cannot run, std::runtime_error for checkpoint problems.
 TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohmann::json& thesis_tables,
                           std::shared_ptr<const LearnedGait> gait, const TableRunOptions& options);
 
-// Thesis's speed-parameter law (4.1): B_ankle_bis = 0.1 x^2, B_ankle = 0.1 x^3, B_knee = 500^(1/x^2).
-void apply_thesis_scaling_law(TrialSetup& setup, double x);
+// The repeats a spec runs with under these options.
+int repeats_for(const ExperimentSpec& spec, const TableRunOptions& options);
 
 }  // namespace walker

@@ -1,7 +1,7 @@
 #include "experiments/trajectory_figures.hpp"
 
 #include "core/svg_plot.hpp"
-#include "experiments/trial_setup.hpp"
+#include "sim/trial_setup.hpp"
 
 namespace walker {
 
@@ -47,7 +47,7 @@ PlotSpec beta_plot(const TrialRecording& rec, Dof dof) {
 
 }  // namespace
 
-std::vector<std::string> write_trajectory_figures(std::shared_ptr<const LearnedGait> gait, const TrialOptions& options,
+std::vector<std::string> write_trajectory_figures(std::shared_ptr<const LearnedGait> gait, const TrialSetup& model,
                                                   const std::string& dir, double seconds) {
   const std::vector<FigureTrial> trials = {
       {"ankle2_eq15.svg", "right ankle2, eq. 15, B = 1/10000 (thesis Fig. 13-14)", Dof::r_ankle2, {{"ankle", 1}, {"B", 1e-4}}, "eq15"},
@@ -58,14 +58,14 @@ std::vector<std::string> write_trajectory_figures(std::shared_ptr<const LearnedG
   };
   std::vector<std::string> files;
   for (const auto& ft : trials) {
-    TrialSetup s;
-    s.condition.speed = 1.1;
-    s.condition.duration_s = seconds;
-    for (const auto& [k, v] : ft.values) apply_value(s, k, v);
-    if (!ft.ankle_variant.empty()) apply_variant(s, "ankle_variant", ft.ankle_variant);
-    TrialOptions o = options;
-    o.record = true;
-    const TrialResult r = run_trial(hoap2_model(), gait, s.condition, s.gains, o);
+    TrialSetup s = model;
+    s.set("speed", 1.1);
+    s.set("duration_s", seconds);
+    for (const auto& [k, v] : ft.values) s.set(k, v);
+    if (!ft.ankle_variant.empty()) s.set_text("ankle_variant", ft.ankle_variant);
+    RecordOptions record;
+    record.record = true;
+    const TrialResult r = run_trial(hoap2_model(), gait, s, record);
     write_text_file(dir + "/" + ft.file,
                     render_svg_grid({joint_plot(*r.recording, ft.dof, ft.title + ", speed 1.1"), beta_plot(*r.recording, ft.dof)},
                                     1, 900, 300));

@@ -12,7 +12,7 @@ namespace walker {
 
 // Runs the recorded trials (short, speed 1.1) and writes the figures into dir;
 // returns their file names.
-std::vector<std::string> write_trajectory_figures(std::shared_ptr<const LearnedGait> gait, const TrialOptions& options,
+std::vector<std::string> write_trajectory_figures(std::shared_ptr<const LearnedGait> gait, const TrialSetup& model,
                                                   const std::string& dir, double seconds);
 
 }  // namespace walker

@@ -1,5 +1,7 @@
 #include "search/checkpoint.hpp"
 
+#include "core/fingerprint.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -14,7 +16,7 @@ namespace walker {
 namespace {
 
 constexpr const char* kMagic = "walker-search";
-constexpr int kVersion = 1;
+constexpr int kVersion = 2;
 
 std::runtime_error io_error(const std::string& what, const std::string& path) {
   return std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
@@ -25,11 +27,14 @@ std::string dump(const nlohmann::ordered_json& j) {
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
-std::string header_line(const std::string& hash) {
+std::string header_line(const std::string& hash, const RunIdentity& identity) {
   nlohmann::ordered_json h;
   h["checkpoint"] = kMagic;
   h["version"] = kVersion;
   h["spec_hash"] = hash;
+  nlohmann::ordered_json id = nlohmann::ordered_json::object();
+  for (const auto& [part, value] : identity) id[part] = value;
+  h["identity"] = id;
   return dump(h) + "\n";
 }
 
@@ -45,14 +50,7 @@ bool params_match(const nlohmann::json& params, const ParamRow& row) {
 }  // namespace
 
 std::string spec_hash(const nlohmann::json& spec) {
-  std::uint64_t h = 14695981039346656037ull;  // FNV-1a 64: tiny, stable, good enough to spot a changed spec
-  for (unsigned char c : spec.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace)) {
-    h ^= c;
-    h *= 1099511628211ull;
-  }
-  char buf[17];
-  std::snprintf(buf, sizeof buf, "%016llx", static_cast<unsigned long long>(h));
-  return buf;
+  return fingerprint_hex(spec.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params, const Evaluation& result) {
@@ -66,7 +64,7 @@ std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params
 }
 
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
-                                   const std::vector<ParamRow>* rows) {
+                                   const std::vector<ParamRow>* rows, const RunIdentity& identity) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io_error("cannot open checkpoint", path);
   std::ostringstream buf;
@@ -103,6 +101,19 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
       if (j.value("version", 0) != kVersion)
         throw std::runtime_error(where + "unsupported checkpoint version " +
                                  j.value("version", nlohmann::json()).dump());
+      // The parts first: "made with another gait" says more than a hash.
+      std::string differs;
+      const nlohmann::json saved = j.value("identity", nlohmann::json::object());
+      for (const auto& [part, value] : identity) {
+        const std::string old = saved.is_object() ? saved.value(part, std::string("(none)")) : "(none)";
+        if (old != value) differs += (differs.empty() ? "" : ", ") + part + " (checkpoint " + old + ", now " + value + ")";
+      }
+      if (saved.is_object())
+        for (const auto& [part, value] : saved.items())
+          if (!identity.count(part) && !identity.empty()) differs += (differs.empty() ? "" : ", ") + part + " (only in the checkpoint)";
+      if (!differs.empty())
+        throw std::runtime_error("checkpoint '" + path + "' was made by a different run: " + differs +
+                                 "; use another checkpoint path, or delete the file to start over");
       const std::string hash = j.value("spec_hash", std::string());
       if (hash != expected_hash)
         throw std::runtime_error("checkpoint '" + path + "' belongs to a different spec (its spec hash is " + hash +
@@ -137,21 +148,22 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
   return out;
 }
 
-std::unique_ptr<CheckpointWriter> CheckpointWriter::create(const std::string& path, const std::string& spec_hash) {
+std::unique_ptr<CheckpointWriter> CheckpointWriter::create(const std::string& path, const std::string& spec_hash,
+                                                           const RunIdentity& identity) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw io_error("cannot create checkpoint", path);
   std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(path, fd));
-  w->write_line(header_line(spec_hash));
+  w->write_line(header_line(spec_hash, identity));
   return w;
 }
 
 std::unique_ptr<CheckpointWriter> CheckpointWriter::resume(const std::string& path, const std::string& spec_hash,
-                                                           std::uint64_t valid_bytes) {
+                                                           std::uint64_t valid_bytes, const RunIdentity& identity) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw io_error("cannot open checkpoint", path);
   std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(path, fd));
   if (::ftruncate(fd, static_cast<off_t>(valid_bytes)) != 0) throw io_error("cannot truncate checkpoint", path);
-  if (valid_bytes == 0) w->write_line(header_line(spec_hash));
+  if (valid_bytes == 0) w->write_line(header_line(spec_hash, identity));
   return w;
 }
 

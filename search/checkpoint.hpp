@@ -1,7 +1,8 @@
 #pragma once
 // A JSON Lines checkpoint, so a killed sweep can resume without redoing rows.
 //
-//   {"checkpoint":"walker-search","version":1,"spec_hash":"9f3c..."}      <- header
+//   {"checkpoint":"walker-search","version":2,"spec_hash":"9f3c...",
+//    "identity":{"build":"0.1.0+4bfafcc","gait":"1f2e...","jobs":"77aa...",...}}   <- header
 //   {"row_index":0,"params":{"B_ankle":0.5},"result":{"detail":..,"score":..,"status":"ok"}}
 //   ...one line per finished row, in completion order
 //
@@ -32,6 +33,11 @@ namespace walker {
 // equal specs give equal hashes whatever order their keys were set in.
 std::string spec_hash(const nlohmann::json& spec);
 
+// What a run's results depend on, by part (build, gait, model, jobs, ...): each a hash or a
+// version string. A checkpoint remembers it, and a resume with a different one is refused,
+// naming the parts that differ.
+using RunIdentity = std::map<std::string, std::string>;
+
 struct CheckpointContents {
   std::map<std::size_t, Evaluation> finished;  // by row index
   std::vector<std::string> warnings;           // e.g. the truncated last line
@@ -39,23 +45,25 @@ struct CheckpointContents {
 };
 
 // Reads `path`. Throws std::runtime_error when
+//  - the header's identity differs from `identity` (the message names each differing part), or
 //  - the header's spec hash differs from `expected_hash` (a different spec), or
 //  - a complete line is not a valid record (corruption, not a kill), or
 //  - `rows` is given and a record's params differ from rows[row_index].
 // A file without any complete line (e.g. killed while writing the header) loads
 // as empty. If a row index appears twice, the first record wins (with a warning).
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
-                                   const std::vector<ParamRow>* rows = nullptr);
+                                   const std::vector<ParamRow>* rows = nullptr, const RunIdentity& identity = {});
 
 class CheckpointWriter {
  public:
   // A new checkpoint at `path` (replacing any file there), header written.
-  static std::unique_ptr<CheckpointWriter> create(const std::string& path, const std::string& spec_hash);
+  static std::unique_ptr<CheckpointWriter> create(const std::string& path, const std::string& spec_hash,
+                                                  const RunIdentity& identity = {});
   // Continue the checkpoint at `path`: cut it to `valid_bytes` (from
   // load_checkpoint; drops a truncated final line so the next record starts on a
   // fresh line) and append after it. Writes the header if valid_bytes == 0.
   static std::unique_ptr<CheckpointWriter> resume(const std::string& path, const std::string& spec_hash,
-                                                  std::uint64_t valid_bytes);
+                                                  std::uint64_t valid_bytes, const RunIdentity& identity = {});
   ~CheckpointWriter();
   CheckpointWriter(const CheckpointWriter&) = delete;
   CheckpointWriter& operator=(const CheckpointWriter&) = delete;

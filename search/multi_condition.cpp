@@ -35,7 +35,7 @@ EvaluateFn make_multi_condition_objective(EvaluateFn trial, std::vector<ParamRow
     const std::vector<Evaluation> results = parallel_evaluate(rows, per_condition, popt);
 
     Evaluation out;
-    out.status = "ok";
+    out.status = options.good_status;
     nlohmann::json per = nlohmann::json::array();
     double sum = 0.0, worst = 0.0;
     for (std::size_t k = 0; k < K; ++k) {
@@ -48,7 +48,7 @@ EvaluateFn make_multi_condition_objective(EvaluateFn trial, std::vector<ParamRow
         if (!is_error(out)) out.status = "error: " + tag + r.status;
         continue;
       }
-      if (r.status != "ok" && out.status == "ok") out.status = tag + r.status;
+      if (r.status != options.good_status && out.status == options.good_status) out.status = tag + r.status;
       sum += r.score;  // fixed order k = 0..K-1: the same rounding every time
       // Not std::min: a NaN score must poison the minimum, as it does the mean.
       if (k == 0 || std::isnan(r.score) || r.score < worst) worst = r.score;

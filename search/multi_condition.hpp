@@ -21,6 +21,7 @@ Aggregate aggregate_from_string(const std::string& s);
 struct MultiConditionOptions {
   Aggregate aggregate = Aggregate::mean;
   int threads = 0;  // for the conditions of one gain set; 0 = OpenMP default
+  std::string good_status = "ok";  // the status of a result without trouble ("walking" for trials)
 };
 
 // Returns an objective of the gains alone. For a gain row g with id i it calls
@@ -29,8 +30,8 @@ struct MultiConditionOptions {
 // deterministic), in parallel, then aggregates in condition order:
 //   - if any condition's result is an error -> status "error: condition k: ...",
 //     score NaN;
-//   - otherwise score = mean or min of the K scores; status "ok" when all are
-//     "ok", else "condition k: <status>" for the first that is not.
+//   - otherwise score = mean or min of the K scores; status options.good_status when
+//     all are, else "condition k: <status>" for the first that is not.
 // detail = {"aggregate": "mean", "conditions": [{"condition", "score", "status",
 // "detail"}, ...]}. A name in both the gains and a condition is an error row.
 // Nested inside another OpenMP region (e.g. parallel local starts), the

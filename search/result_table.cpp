@@ -82,6 +82,11 @@ ordered_json make_context(const RunContext& c) {
   j["physics"] = c.physics;
   j["seed"] = c.seed;
   j["config_hash"] = c.config_hash;
+  if (!c.identity.empty()) {
+    ordered_json id;
+    for (const auto& [part, value] : c.identity) id[part] = value;
+    j["identity"] = id;
+  }
   return j;
 }
 
@@ -89,15 +94,6 @@ ordered_json new_result_table(const RunContext& context) {
   ordered_json table;
   table["context"] = make_context(context);
   return table;
-}
-
-std::uint64_t fnv1a_64(std::string_view bytes) {
-  std::uint64_t h = 0xcbf29ce484222325ULL;
-  for (unsigned char b : bytes) {
-    h ^= b;
-    h *= 0x100000001b3ULL;
-  }
-  return h;
 }
 
 std::string config_hash(const nlohmann::json& config) {

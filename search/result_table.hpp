@@ -18,10 +18,13 @@
 // Doubles round-trip: nlohmann writes the shortest text that parses back to the
 // same double (tested in tests/search/test_result_table.cpp).
 #include <cstdint>
+#include <map>
 #include <string>
 #include <string_view>
 
 #include <nlohmann/json.hpp>
+
+#include "core/fingerprint.hpp"
 
 namespace walker {
 
@@ -37,6 +40,9 @@ struct RunContext {
   nlohmann::json physics;   // physics settings as the simulator describes them
   std::uint64_t seed = 0;
   std::string config_hash;  // config_hash(config)
+  // What the results depend on, by part (build, gait, model, jobs...: experiments/run_identity.hpp);
+  // the same parts a checkpoint is keyed on. Empty for tables that depend on nothing else.
+  std::map<std::string, std::string> identity;
 };
 
 // Build facts from build_info, the date now, and the hash of `config`.
@@ -49,8 +55,6 @@ nlohmann::ordered_json make_context(const RunContext& context);
 // {"context": {...}}: an empty table with the context first; add rows after it.
 nlohmann::ordered_json new_result_table(const RunContext& context);
 
-// FNV-1a, 64 bit (offset basis 0xcbf29ce484222325, prime 0x100000001b3).
-std::uint64_t fnv1a_64(std::string_view bytes);
 
 // The config's fingerprint: fnv1a_64(config.dump()) as 16 lowercase hex digits.
 // nlohmann::json keeps object keys sorted and dump() has no whitespace, so key

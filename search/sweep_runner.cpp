@@ -20,14 +20,17 @@ long long file_size(const std::string& path) {
 
 }  // namespace
 
-std::string run_spec_hash(const nlohmann::json& spec, const std::vector<ParamRow>& rows) {
+std::string run_spec_hash(const nlohmann::json& spec, const std::vector<ParamRow>& rows, const RunIdentity& identity) {
   nlohmann::json rows_json = nlohmann::json::array();
   for (const ParamRow& r : rows) {
     nlohmann::json pairs = nlohmann::json::array();  // array keeps the row's order in the hash
     for (const auto& [name, value] : r.values) pairs.push_back({name, value});
     rows_json.push_back(std::move(pairs));
   }
-  return spec_hash({{"spec", spec}, {"rows", rows_json}});
+  nlohmann::json id = nlohmann::json::object();
+  for (const auto& [part, value] : identity) id[part] = value;
+  if (identity.empty()) return spec_hash({{"spec", spec}, {"rows", rows_json}});
+  return spec_hash({{"spec", spec}, {"rows", rows_json}, {"identity", id}});
 }
 
 RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, const RunOptions& options) {
@@ -41,10 +44,10 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
   std::unique_ptr<CheckpointWriter> writer;
 
   if (!path.empty()) {
-    const std::string hash = run_spec_hash(options.spec, rows);
+    const std::string hash = run_spec_hash(options.spec, rows, options.identity);
     const long long size = file_size(path);
     if (options.resume && size >= 0) {
-      CheckpointContents loaded = load_checkpoint(path, hash, &rows);
+      CheckpointContents loaded = load_checkpoint(path, hash, &rows, options.identity);
       out.warnings = std::move(loaded.warnings);
       for (auto& [index, e] : loaded.finished) {
         if (options.redo_errors && is_error(e)) continue;
@@ -52,12 +55,12 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
         have[index] = true;
         ++out.resumed;
       }
-      writer = CheckpointWriter::resume(path, hash, loaded.valid_bytes);
+      writer = CheckpointWriter::resume(path, hash, loaded.valid_bytes, options.identity);
     } else {
       if (size > 0 && !options.overwrite)
         throw std::runtime_error("checkpoint '" + path +
                                  "' already exists; resume it, allow overwriting, or choose another path");
-      writer = CheckpointWriter::create(path, hash);
+      writer = CheckpointWriter::create(path, hash, options.identity);
     }
   }
 

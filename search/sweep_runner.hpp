@@ -7,6 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "search/checkpoint.hpp"
 #include "search/evaluator.hpp"
 #include "search/parallel_evaluate.hpp"
 
@@ -28,6 +29,9 @@ struct RunOptions {
   // settings...). Hashed together with the rows into the checkpoint header, so a
   // checkpoint from a different spec is refused on resume.
   nlohmann::json spec;
+  // What the results depend on besides the spec, by part (build, gait, model, jobs...); it
+  // enters the hash too, and a resume names the parts that differ (search/checkpoint.hpp).
+  RunIdentity identity;
   // Progress over the whole run: done counts resumed rows too, total = rows.size().
   // Same threading rules as ResultCallback (serialised, on worker threads).
   ResultCallback progress;
@@ -48,7 +52,7 @@ struct RunResult {
 // never escape, they become "error: ..." rows.
 RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, const RunOptions& options = {});
 
-// The hash written in the checkpoint header: spec_hash({"spec": spec, "rows": rows}).
-std::string run_spec_hash(const nlohmann::json& spec, const std::vector<ParamRow>& rows);
+// The hash written in the checkpoint header: spec_hash({"spec", "rows", "identity"}).
+std::string run_spec_hash(const nlohmann::json& spec, const std::vector<ParamRow>& rows, const RunIdentity& identity = {});
 
 }  // namespace walker

@@ -2,6 +2,10 @@
 // §5 collision boxes, §6 feet). SI units throughout.
 #include "sim/hoap2_model.hpp"
 
+#include <cstdio>
+
+#include "core/fingerprint.hpp"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -196,6 +200,34 @@ const JointSpec& Hoap2Model::dof_joint(Dof d) const {
 const Hoap2Model& hoap2_model() {
   static const Hoap2Model model = build();
   return model;
+}
+
+std::string model_fingerprint(const Hoap2Model& m) {
+  std::string text;
+  char buf[32];
+  auto add = [&](double v) {
+    std::snprintf(buf, sizeof buf, "%.17g,", v);
+    text += buf;
+  };
+  auto add3 = [&](const Eigen::Vector3d& v) { add(v.x()), add(v.y()), add(v.z()); };
+  for (const LinkSpec& l : m.links) {
+    text += l.name + ":";
+    add(l.mass_kg);
+    add3(l.com_m);
+    for (int i = 0; i < 9; ++i) add(l.inertia_kgm2(i));
+    for (const BoxGeom& b : l.boxes) add3(b.size_m), add3(b.center_m);
+    for (const SphereGeom& sp : l.spheres) add(sp.radius_m), add3(sp.center_m);
+    add(static_cast<double>(l.role));
+  }
+  for (const JointSpec& j : m.joints) {
+    text += j.name + ":";
+    add(j.parent_link), add(j.child_link);
+    add3(j.anchor_m), add3(j.axis);
+    add(j.min_rad), add(j.max_rad), add(j.dof ? index(*j.dof) : -1), add(j.held_rad), add(j.fixed);
+  }
+  add(m.servo_max_velocity_rad_s), add(m.servo_max_torque_Nm);
+  add(m.sole_x_range_m.x()), add(m.sole_x_range_m.y()), add(m.sole_y_range_m.x()), add(m.sole_y_range_m.y()), add(m.sole_z_m);
+  return fingerprint_hex(text);
 }
 
 }  // namespace walker

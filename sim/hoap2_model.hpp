@@ -51,8 +51,8 @@ struct Hoap2Model {
   std::vector<LinkSpec> links;      // links[0] is the torso (root)
   std::vector<JointSpec> joints;    // in tree order: a parent link precedes its children
 
-  // Webots motor limits (HOAP2_MODEL.md §3, §8).
-  double servo_gain_per_s = 10.0;
+  // Webots motor limits (HOAP2_MODEL.md §3, §8). The servo gain P = 10/s is the physics
+  // setting servo_gain_per_s (sim/trial_setup.cpp), an uncertain parameter of the studies.
   double servo_max_velocity_rad_s = 5.0;
   double servo_max_torque_Nm = 9.0;
 
@@ -69,5 +69,8 @@ struct Hoap2Model {
 
 // The one HOAP-2 description, built once; safe to share between threads.
 const Hoap2Model& hoap2_model();
+
+// 16 hex digits that change with any number of the description (checkpoints, context blocks).
+std::string model_fingerprint(const Hoap2Model& model);
 
 }  // namespace walker

@@ -33,19 +33,8 @@ nlohmann::json to_json(const PhysicsSettings& p) {
           {"bounce", p.bounce},
           {"bounce_velocity_mps", p.bounce_velocity_mps},
           {"joint_erp", p.joint_erp},
-          {"joint_cfm", p.joint_cfm}};
-}
-
-const ParamSpecList& physics_param_specs() {
-  static const ParamSpecList specs = {
-      {"dt_s", "s", 0.005, 1e-5, 0.05, "physics step"},
-      {"quick_step_iterations", "1", 20, 1, 1000, "dWorldQuickStep iterations"},
-      {"contact_stiffness_N_m", "N/m", 2.0e4, 1.0, 1e9, "ground contact spring, per contact point"},
-      {"contact_damping_Ns_m", "N s/m", 500.0, 0.0, 1e7, "ground contact damper, per contact point"},
-      {"friction_mu", "1", 1.0, 0.0, 100.0, "Coulomb friction (Webots world: 1)"},
-      {"bounce", "1", 0.5, 0.0, 1.0, "contact restitution (Webots world: 0.5)"},
-  };
-  return specs;
+          {"joint_cfm", p.joint_cfm},
+          {"servo_gain_per_s", p.servo_gain_per_s}};
 }
 
 }  // namespace walker

@@ -1,9 +1,9 @@
 #pragma once
-// Physics engine settings. Chosen by the dt study in sim/README.md, not by taste.
+// Physics engine settings, built from the physics settings of a TrialSetup (sim/trial_setup.hpp).
+// Defaults: the converged profile, chosen by the dt study in sim/README.md, not by taste.
 #include <nlohmann/json.hpp>
 #include <string>
 
-#include "core/param_spec.hpp"
 
 namespace walker {
 
@@ -23,6 +23,7 @@ struct PhysicsSettings {
   double bounce_velocity_mps = 0.01;
   double joint_erp = 0.2;   // Webots/ODE defaults
   double joint_cfm = 1e-5;
+  double servo_gain_per_s = 10.0;  // Webots position control P (HOAP2_MODEL 8)
 
   double contact_erp() const;
   double contact_cfm() const;
@@ -31,6 +32,5 @@ struct PhysicsSettings {
 std::string to_string(Stepper s);
 Stepper stepper_from_string(const std::string& s);  // throws std::invalid_argument
 nlohmann::json to_json(const PhysicsSettings& p);
-const ParamSpecList& physics_param_specs();
 
 }  // namespace walker

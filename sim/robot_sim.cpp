@@ -279,7 +279,7 @@ void RobotSim::step() {
   // Webots position control (HOAP2_MODEL.md §8): v = P (q_t - q), |v| <= 5 rad/s, |tau| <= 9 N m.
   for (int d = 0; d < kDofCount; ++d) {
     const double q = dJointGetHingeAngle(s.hinge[d]);
-    const double v = std::clamp(model_.servo_gain_per_s * (target_rad_[d] - q),
+    const double v = std::clamp(physics_.servo_gain_per_s * (target_rad_[d] - q),
                                 -model_.servo_max_velocity_rad_s, model_.servo_max_velocity_rad_s);
     dJointSetHingeParam(s.hinge[d], dParamVel, motors_on_ ? v : 0.0);
     dJointSetHingeParam(s.hinge[d], dParamFMax, motors_on_ ? model_.servo_max_torque_Nm : 0.0);
@@ -304,7 +304,10 @@ void RobotSim::step() {
       const int n = dCollide(s.geoms[gi].first, s.ground, kMaxContacts, cg, sizeof(dContactGeom));
       if (n == 0) continue;
       const GeomRole role = s.geoms[gi].second;
-      if (role == GeomRole::sole) contacts_.sole_contacts += n;
+      if (role == GeomRole::sole) {
+        contacts_.sole_contacts += n;
+        contacts_.sole_contacts_by_side[s.geom_side[gi] == Side::left ? 0 : 1] += n;
+      }
       else if (role == GeomRole::foot) contacts_.foot_box_contacts += n;
       else contacts_.other_contacts += n;
       const dBodyID body = dGeomGetBody(s.geoms[gi].first);

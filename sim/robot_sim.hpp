@@ -4,6 +4,7 @@
 // touch-plate welds) is welded at its held angle, merging those links into one rigid
 // body, which is exact for a joint that does not move.
 #include <Eigen/Core>
+#include <array>
 #include <Eigen/Geometry>
 #include <memory>
 #include <vector>
@@ -23,6 +24,7 @@ struct RobotPlacement {
 
 struct ContactSummary {
   int sole_contacts = 0;
+  std::array<int, 2> sole_contacts_by_side{};  // [left, right]
   int foot_box_contacts = 0;
   int other_contacts = 0;            // torso, legs, arms, head: the robot has fallen
 };

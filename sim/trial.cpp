@@ -8,6 +8,7 @@
 #include "core/turning.hpp"
 #include "sim/circle_fit.hpp"
 #include "sim/robot_sim.hpp"
+#include "sim/sensor_pipeline.hpp"
 #include "sim/stand.hpp"
 
 namespace walker {
@@ -39,9 +40,12 @@ struct Accumulator {
 
 }  // namespace
 
-TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait> gait, const Condition& c,
-                      const ReflexGains& gains, const TrialOptions& o) {
-  CpgSettings cpg_settings = o.cpg;
+TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait> gait, const TrialSetup& setup,
+                      const RecordOptions& record) {
+  const Condition c = setup.condition();
+  const ControllerSettings ctl = setup.controller();
+  const PhysicsSettings physics = setup.physics();
+  CpgSettings cpg_settings = ctl.cpg;
   cpg_settings.start_phase_rad = c.start_phase_rad;
   CpgNetwork cpg(gait, cpg_settings);
   cpg.set_frequency_multiplier(c.backwards ? -c.speed : c.speed);  // thesis 4.3
@@ -49,17 +53,18 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
 
   RobotPlacement place;
   place.pose_rad = cpg.targets();  // the offset pose: the CPG at rest
-  RobotSim robot(model, o.physics, gravity_vector(c.gravity_mps2, c.slope_deg * M_PI / 180.0), place);
-  ReflexSet reflexes(gains, o.scales);
-  SupportPhaseConfig sp;
+  RobotSim robot(model, physics, gravity_vector(c.gravity_mps2, c.slope_deg * M_PI / 180.0), place);
+  ReflexSet reflexes(setup);
+  SupportPhaseConfig sp = ctl.support;
   sp.body_weight_N = robot.total_mass_kg() * c.gravity_mps2;
   SupportPhase support(sp);
+  SensorPipeline sensors(ctl.sensor_refresh, ctl.sensor_delay_steps);
 
   TrialResult r;
-  if (o.record) r.recording = std::make_shared<TrialRecording>();
-  const long steps_per_control = std::max(1L, std::lround(o.control_dt_s / o.physics.dt_s));
-  const double control_dt = steps_per_control * o.physics.dt_s;
-  const long settle_steps = std::lround(o.settle_s / o.physics.dt_s);
+  if (record.record) r.recording = std::make_shared<TrialRecording>();
+  const long steps_per_control = setup.steps_per_control();
+  const double control_dt = ctl.control_dt_s;
+  const long settle_steps = std::lround(ctl.settle_s / physics.dt_s);
   for (long i = 0; i < settle_steps; ++i) robot.step();
   const double t_start = robot.time_s();
 
@@ -72,41 +77,44 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
   double roll_max = 0.0, pitch_max = 0.0;
   std::vector<double> path_x, path_y;
   const long n_control = std::lround(c.duration_s / control_dt);
-  const long record_every = std::max(1L, std::lround(o.record_dt_s / control_dt));
+  const long record_every = std::max(1L, std::lround(record.record_dt_s / control_dt));
   DofArray theta{};
 
   for (long k = 0; k < n_control && r.status == TrialStatus::walking; ++k) {
-    SensorFrame frame = robot.sensors();
-    frame.t_s = robot.time_s() - t_start;
+    SensorFrame measured = robot.sensors();
+    measured.t_s = robot.time_s() - t_start;
+    const ContactSummary& touch = robot.contacts();
+    const SensorFrame frame =
+        sensors.push(measured, {touch.sole_contacts_by_side[0] > 0, touch.sole_contacts_by_side[1] > 0});
     const SupportState sup = support.update(frame);
     for (int f = 0; f < 2; ++f) r.steps_taken += sup.events.landed[f] ? 1 : 0;
     const DofArray& alpha = cpg.step(control_dt);
     const double turn_phase = turning_phase_from_cpg(cpg.left_hip1_phase_rad(), left_hip1_amplitude);
-    const ReflexOutput out = reflexes.step(frame, sup, turn_phase, control_dt);
+    const ReflexOutput out = reflexes.step(ReflexInput{frame, sup, turn_phase, control_dt});
     cpg.set_hip2_radius_input(out.hip2_radius_input_G);  // eq. 23-24, from the next step
     for (int d = 0; d < kDofCount; ++d) theta[d] = alpha[d] + out.beta_rad[d];  // eq. 14
     robot.set_targets(theta);
 
-    // Metrics of this control step.
-    if (sup.stance == Stance::left) cop.add(lateral_cop_N(frame, Side::left));
-    if (sup.stance == Stance::right) cop.add(lateral_cop_N(frame, Side::right));
-    roll.add(frame.tilt_roll_rad);
-    pitch.add(frame.tilt_pitch_rad);
-    roll_max = std::max(roll_max, std::abs(frame.tilt_roll_rad));
-    pitch_max = std::max(pitch_max, std::abs(frame.tilt_pitch_rad));
+    // Metrics of this control step, from what was measured (not what the controller saw).
+    if (sup.stance == Stance::left) cop.add(lateral_cop_N(measured, Side::left));
+    if (sup.stance == Stance::right) cop.add(lateral_cop_N(measured, Side::right));
+    roll.add(measured.tilt_roll_rad);
+    pitch.add(measured.tilt_pitch_rad);
+    roll_max = std::max(roll_max, std::abs(measured.tilt_roll_rad));
+    pitch_max = std::max(pitch_max, std::abs(measured.tilt_pitch_rad));
     const Eigen::Vector3d p = robot.torso_position_m();
     path_x.push_back(p.x());
     path_y.push_back(p.y());
     if (r.recording && k % record_every == 0) {
       TrialRecording& rec = *r.recording;
-      rec.t_s.push_back(frame.t_s);
+      rec.t_s.push_back(measured.t_s);
       rec.alpha_rad.push_back(alpha);
       rec.theta_rad.push_back(robot.targets());
-      rec.angle_rad.push_back(frame.joint_angle_rad);
-      rec.sole_force_N.push_back(frame.sole_force_N);
-      rec.lateral_cop_N.push_back({lateral_cop_N(frame, Side::left), lateral_cop_N(frame, Side::right)});
+      rec.angle_rad.push_back(measured.joint_angle_rad);
+      rec.sole_force_N.push_back(measured.sole_force_N);
+      rec.lateral_cop_N.push_back({lateral_cop_N(measured, Side::left), lateral_cop_N(measured, Side::right)});
       rec.torso_position_m.push_back({p.x(), p.y(), p.z()});
-      rec.tilt_rad.push_back({frame.tilt_roll_rad, frame.tilt_pitch_rad});
+      rec.tilt_rad.push_back({measured.tilt_roll_rad, measured.tilt_pitch_rad});
       rec.stance.push_back(static_cast<int>(sup.stance));
     }
 
@@ -115,13 +123,13 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
       ++r.physics_steps;
       const DofArray& tau = robot.motor_torques_Nm();
       const DofArray omega = robot.joint_rates_rad_s();
-      for (int d = 0; d < kDofCount; ++d) r.energy_J += std::abs(tau[d] * omega[d]) * o.physics.dt_s;
+      for (int d = 0; d < kDofCount; ++d) r.energy_J += std::abs(tau[d] * omega[d]) * physics.dt_s;
       if (!robot.state_is_finite()) {
         r.status = TrialStatus::diverged;
         r.fall_cause = "diverged";
         break;
       }
-      const FallCause cause = detect_fall(robot, o.fall);
+      const FallCause cause = detect_fall(robot, ctl.fall);
       if (cause != FallCause::none) {
         r.status = TrialStatus::fell;
         r.fall_cause = to_string(cause);

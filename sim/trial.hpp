@@ -1,39 +1,21 @@
 #pragma once
-// The walker kernel: run_trial(model, gait, condition, gains, options) -> TrialResult.
-// A pure function: the model and the gait are const and shared; the robot, the CPG
-// and the reflexes are created inside and belong to the trial alone.
+// The walker kernel: run_trial(model, gait, setup) -> TrialResult.
+// A pure function: the model and the gait are const and shared; the setup holds every
+// setting that decides the trial (sim/trial_setup.hpp); the robot, the CPG and the
+// reflexes are created inside and belong to the trial alone.
 #include <memory>
 #include <string>
 #include <vector>
 
 #include "core/cpg_network.hpp"
 #include "core/gait_file.hpp"
-#include "core/reflex_gains.hpp"
-#include "core/reflex_scales.hpp"
-#include "sim/condition.hpp"
-#include "sim/fall_detector.hpp"
 #include "sim/hoap2_model.hpp"
-#include "sim/physics_settings.hpp"
+#include "sim/trial_setup.hpp"
 
 namespace walker {
 
-inline CpgSettings staged_start() {
-  CpgSettings c;
-  c.ramp_s = 2.5;
-  c.sagittal_delay_s = 2.5;
-  return c;
-}
-
-struct TrialOptions {
-  PhysicsSettings physics;
-  double control_dt_s = 0.01;   // controller rate (the walk file's 100 Hz)
-  double settle_s = 0.5;        // hold the start pose before the CPG starts
-  // Start from rest, staged as the Fujitsu file itself starts (it sways for about a
-  // stride before its steps grow, and is steady from t = 5.0 s): the lateral DOFs ramp
-  // up over one stride (2.5 s), the sagittal ones over the next.
-  CpgSettings cpg = staged_start();
-  ReflexScales scales;          // thesis gain units -> SI (core/reflex_scales.hpp)
-  FallCriteria fall;
+// What to keep of a trial besides its result; none of it changes the result.
+struct RecordOptions {
   bool record = false;
   double record_dt_s = 0.01;
 };
@@ -69,10 +51,11 @@ struct TrialResult {
   double energy_J = 0.0;             // sum |tau omega| dt over the driven joints
   int steps_taken = 0;               // landings detected
   long physics_steps = 0;
-  std::shared_ptr<TrialRecording> recording;  // only with options.record
+  std::shared_ptr<TrialRecording> recording;  // only with RecordOptions::record
 };
 
-TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait> gait, const Condition& condition,
-                      const ReflexGains& gains, const TrialOptions& options);
+// Throws std::invalid_argument for a setup that cannot run (control_dt_s not a multiple of dt_s).
+TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait> gait, const TrialSetup& setup,
+                      const RecordOptions& record = {});
 
 }  // namespace walker

@@ -34,7 +34,7 @@ TEST(AnkleEq15, EachFootUsesItsOwnCop) {
   set_foot(fr, Side::right, 40.0, 20.0);
   ASSERT_NEAR(lateral_cop_N(fr, Side::left), -10.0, 1e-12);
   ASSERT_NEAR(lateral_cop_N(fr, Side::right), 20.0, 1e-12);
-  AnkleReflex ankle(AnkleVariant::eq15_proportional, 1e-3);
+  AnkleReflex ankle({AnkleVariant::eq15_proportional, AnkleSignal::foot, AnkleSign::fujitsu, 1e-3});
   const auto beta = ankle.step(fr, SupportState{}, 0.01);
   EXPECT_NEAR(beta[L], 1e-2, 1e-15);
   EXPECT_NEAR(beta[R], -2e-2, 1e-15);
@@ -43,7 +43,7 @@ TEST(AnkleEq15, EachFootUsesItsOwnCop) {
 TEST(AnkleEq15, SwingFootInTheAirGetsNothing) {
   SensorFrame fr;
   set_foot(fr, Side::right, 60.0, 15.0);  // left in the air: all zero
-  AnkleReflex ankle(AnkleVariant::eq15_proportional, 1e-4);
+  AnkleReflex ankle({AnkleVariant::eq15_proportional, AnkleSignal::foot, AnkleSign::fujitsu, 1e-4});
   const auto beta = ankle.step(fr, SupportState{}, 0.01);
   EXPECT_EQ(beta[L], 0.0);
   EXPECT_NE(beta[R], 0.0);
@@ -78,7 +78,7 @@ TEST(AnkleEq16, ReflexUsesEachFootsLandingTime) {
   set_foot(fr, Side::right, 30.0, 10.0);
   SupportState st;
   st.last_landing_t_s = {1.0, 1.4};
-  AnkleReflex ankle(AnkleVariant::eq16_stance_decay, 1e-5);
+  AnkleReflex ankle({AnkleVariant::eq16_stance_decay, AnkleSignal::foot, AnkleSign::fujitsu, 1e-5});
   const auto beta = ankle.step(fr, st, 0.01);
   EXPECT_NEAR(beta[L], -1e-5 * 10.0 / 0.5, 1e-15);
   EXPECT_NEAR(beta[R], -1e-5 * 10.0 / 0.1, 1e-15);
@@ -116,6 +116,93 @@ TEST(AnkleEq17, ReturnsToZeroWhenFootLifts) {
   integ.reset();
   EXPECT_EQ(integ.beta_rad(), 0.0);
   EXPECT_NEAR(integ.step(7.0), -7e-3, 1e-15);  // reference back at c = 0
+}
+
+// --- The readings of c (pure functions of the frame, and landing_hold's one held value).
+
+TEST(AnkleSignal, FootGivesEachFootItsOwnCop) {
+  SensorFrame fr;
+  set_foot(fr, Side::left, 30.0, -10.0);
+  set_foot(fr, Side::right, 40.0, 20.0);
+  AnkleSignalReader r(AnkleSignal::foot);
+  const auto c = r.read(fr, SupportState{});
+  EXPECT_NEAR(c[L], -10.0, 1e-12);
+  EXPECT_NEAR(c[R], 20.0, 1e-12);
+  EXPECT_FALSE(r.shared());
+}
+
+TEST(AnkleSignal, StanceSumsBothSolesRightMinusLeftCorners) {
+  SensorFrame fr;
+  set_foot(fr, Side::left, 30.0, -10.0);
+  set_foot(fr, Side::right, 40.0, 20.0);
+  AnkleSignalReader r(AnkleSignal::stance);
+  const auto c = r.read(fr, SupportState{});
+  EXPECT_NEAR(c[L], 10.0, 1e-12);
+  EXPECT_EQ(c[L], c[R]);
+  EXPECT_TRUE(r.shared());
+  // In single support it is the stance foot's own c.
+  SensorFrame single;
+  set_foot(single, Side::right, 60.0, 15.0);
+  EXPECT_NEAR(r.read(single, SupportState{})[L], 15.0, 1e-12);
+}
+
+TEST(AnkleSignal, BodyIsRightSoleMinusLeftSole) {
+  SensorFrame fr;
+  set_foot(fr, Side::left, 30.0, -10.0);
+  set_foot(fr, Side::right, 40.0, 20.0);
+  AnkleSignalReader r(AnkleSignal::body);
+  const auto c = r.read(fr, SupportState{});
+  EXPECT_NEAR(c[L], 10.0, 1e-12);  // 40 - 30 N
+  EXPECT_EQ(c[L], c[R]);
+  SensorFrame on_left;
+  set_foot(on_left, Side::left, 70.0, 5.0);
+  EXPECT_NEAR(r.read(on_left, SupportState{})[R], -70.0, 1e-12);
+}
+
+TEST(AnkleSignal, LandingHoldKeepsTheLandingValueThroughStance) {
+  AnkleSignalReader r(AnkleSignal::landing_hold);
+  SensorFrame fr;
+  SupportState st;
+  set_foot(fr, Side::right, 30.0, 12.0);
+  st.loaded = {false, true};
+  st.events.landed = {false, true};
+  EXPECT_NEAR(r.read(fr, st)[R], 12.0, 1e-12);  // sampled at the landing
+  set_foot(fr, Side::right, 60.0, -25.0);
+  st.events.landed = {false, false};
+  EXPECT_NEAR(r.read(fr, st)[R], 12.0, 1e-12);  // held through the stance
+  EXPECT_EQ(r.read(fr, st)[L], 0.0);            // the left foot never landed
+  st.loaded = {false, false};
+  EXPECT_EQ(r.read(fr, st)[R], 0.0);            // lifted: back to 0
+}
+
+TEST(AnkleSign, WebotsIsTheOppositeOfFujitsu) {
+  SensorFrame fr;
+  set_foot(fr, Side::left, 30.0, -10.0);
+  set_foot(fr, Side::right, 40.0, 20.0);
+  for (AnkleVariant v : {AnkleVariant::eq15_proportional, AnkleVariant::eq17_derivative})
+    for (AnkleSignal c : {AnkleSignal::foot, AnkleSignal::stance, AnkleSignal::body}) {
+      AnkleReflex fujitsu({v, c, AnkleSign::fujitsu, 1e-3}), webots({v, c, AnkleSign::webots, 1e-3});
+      const auto a = fujitsu.step(fr, SupportState{}, 0.01), b = webots.step(fr, SupportState{}, 0.01);
+      EXPECT_EQ(a[L], -b[L]);
+      EXPECT_EQ(a[R], -b[R]);
+    }
+  // webots: beta = +k c in model coordinates, so the loaded right foot (c > 0 for the body)
+  // rolls the body back towards the midline.
+  AnkleReflex body({AnkleVariant::eq15_proportional, AnkleSignal::body, AnkleSign::webots, 1e-4});
+  EXPECT_NEAR(body.step(fr, SupportState{}, 0.01)[R], 1e-4 * 10.0, 1e-18);
+}
+
+TEST(AnkleEq16, SharedReadingDecaysFromTheLatestLanding) {
+  SensorFrame fr;
+  fr.t_s = 1.5;
+  set_foot(fr, Side::left, 30.0, 0.0);
+  set_foot(fr, Side::right, 40.0, 0.0);
+  SupportState st;
+  st.last_landing_t_s = {1.0, 1.4};
+  AnkleReflex ankle({AnkleVariant::eq16_stance_decay, AnkleSignal::body, AnkleSign::webots, 1e-5});
+  const auto beta = ankle.step(fr, st, 0.01);
+  EXPECT_NEAR(beta[L], 1e-5 * 10.0 / 0.1, 1e-15);
+  EXPECT_EQ(beta[L], beta[R]);
 }
 
 TEST(AnkleVariantNames, RoundTrip) {

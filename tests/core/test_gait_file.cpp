@@ -138,7 +138,7 @@ TEST(GaitFile, MissingFileIsNamed) {
 
 // The committed gait must always load and be usable, CSV or not.
 TEST(CommittedGait, LoadsAndMeetsItsStatedError) {
-  const LearnedGait g = read_gait_file(default_gait_path());
+  const LearnedGait g = read_gait_file(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json");
   EXPECT_GE(g.oscillators_per_dof, 1);
   EXPECT_GT(g.period_s, 2.0);
   EXPECT_LT(g.period_s, 3.0);
@@ -169,7 +169,7 @@ TEST(CommittedGait, LoadsAndMeetsItsStatedError) {
 TEST(CommittedGait, PlaybackMatchesTheReferenceCycle) {
   const std::string csv_path = default_walk_csv_path();
   if (!fs::exists(csv_path)) GTEST_SKIP() << "no reference CSV at " << csv_path;
-  const auto gait = std::make_shared<const LearnedGait>(read_gait_file(default_gait_path()));
+  const auto gait = std::make_shared<const LearnedGait>(read_gait_file(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json"));
   const WalkCsv csv = WalkCsv::read(csv_path);
   const SteadyWalk walk = detect_steady_walk(csv);
   EXPECT_EQ(walk.first_row, gait->provenance.first_row);

@@ -129,7 +129,7 @@ TEST_F(ReferenceWalk, SteadyPartIsWholeStridesOfAbout2p51Seconds) {
 }
 
 TEST_F(ReferenceWalk, RelearningGivesTheCommittedGait) {
-  const LearnedGait committed = read_gait_file(default_gait_path());
+  const LearnedGait committed = read_gait_file(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json");
   GaitLearningSettings s;
   s.oscillators = committed.oscillators_per_dof;  // skip the N sweep: 1 of 8 runs
   const LearnedGait again = learn_gait(*csv_, s);
@@ -164,7 +164,7 @@ TEST_F(ReferenceWalk, LearningIsBitIdenticalRunToRun) {
 }
 
 TEST_F(ReferenceWalk, LearnedFrequenciesAreNearHarmonicsOfTheStride) {
-  const LearnedGait g = read_gait_file(default_gait_path());
+  const LearnedGait g = read_gait_file(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json");
   const double w = g.frequency_rad_s();
   // Moving DOFs: each large component sits on a harmonic of the stride.
   for (Dof d : {Dof::r_hip1, Dof::r_knee, Dof::r_ankle1, Dof::l_hip2, Dof::l_ankle2}) {

@@ -1,9 +1,13 @@
 #include "core/reflex_set.hpp"
 
+#include "core/reflex_registry.hpp"
+#include "core/reflex_scales.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstring>
+#include <memory>
 #include <functional>
 #include <random>
 #include <set>
@@ -44,14 +48,26 @@ std::vector<SensorFrame> synthetic_frames(int n, unsigned seed) {
   return frames;
 }
 
-std::vector<ReflexOutput> run(const ReflexGains& g, const std::vector<SensorFrame>& frames,
-                              const ReflexScales& scales = ReflexScales{}) {
+// Every reflex setting, off and at its defaults (the thesis's main settings).
+SettingValues reflexes() {
+  static const auto registry = std::make_shared<const SettingRegistry>(reflex_settings());
+  return SettingValues(registry);
+}
+
+using Values = std::vector<std::pair<std::string, std::string>>;
+
+SettingValues with(const Values& values, SettingValues v = reflexes()) {
+  for (const auto& [name, text] : values) v.set_text(name, text);
+  return v;
+}
+
+std::vector<ReflexOutput> run(const SettingValues& g, const std::vector<SensorFrame>& frames) {
   SupportPhase support;
-  ReflexSet set(g, scales);
+  ReflexSet set(g);
   std::vector<ReflexOutput> out;
   for (const SensorFrame& f : frames) {
     const SupportState s = support.update(f);
-    out.push_back(set.step(f, s, std::fmod(2.0 * f.t_s, 6.283185307179586), kDt));
+    out.push_back(set.step(ReflexInput{f, s, std::fmod(2.0 * f.t_s, 6.283185307179586), kDt}));
   }
   return out;
 }
@@ -77,7 +93,7 @@ bool any_nonzero(const std::vector<ReflexOutput>& a) {
 
 TEST(ReflexSet, AllOffIsExactlyPositiveZero) {
   const auto frames = synthetic_frames(400, 1);
-  const auto out = run(ReflexGains{}, frames);
+  const auto out = run(reflexes(), frames);
   const ReflexOutput zero{};
   for (const auto& o : out) {
     EXPECT_EQ(std::memcmp(o.beta_rad.data(), zero.beta_rad.data(), sizeof(DofArray)), 0);
@@ -87,44 +103,39 @@ TEST(ReflexSet, AllOffIsExactlyPositiveZero) {
 
 struct ZeroGainCase {
   std::string name;
-  std::function<void(ReflexGains&)> switch_on;    // on with its thesis gains
-  std::function<void(ReflexGains&)> zero_gain;    // same, with gain 0
+  Values switch_on;  // on with its thesis gains
+  Values zero_gain;  // its gains at 0
 };
 
 std::vector<ZeroGainCase> zero_gain_cases() {
   std::vector<ZeroGainCase> cases;
-  for (AnkleVariant v : {AnkleVariant::eq15_proportional, AnkleVariant::eq16_stance_decay,
-                         AnkleVariant::eq17_derivative})
-    cases.push_back({std::string("ankle_") + to_string(v),
-                     [v](ReflexGains& g) { g.ankle_on = true; g.ankle_variant = v; },
-                     [](ReflexGains& g) { g.B = 0.0; g.B2_eq16 = 0.0; g.B_ankle = 0.0; }});
-  for (KneeVariant v : {KneeVariant::eq18_step, KneeVariant::eq20_ramp, KneeVariant::eq21_sigmoid})
-    cases.push_back({std::string("knee_") + to_string(v),
-                     [v](ReflexGains& g) { g.knee_on = true; g.knee_variant = v; },
-                     [](ReflexGains& g) { g.B_knee_rate = 0.0; }});
-  cases.push_back({"hip", [](ReflexGains& g) { g.hip_on = true; },
-                   [](ReflexGains& g) { g.B1 = 0.0; g.B2 = 0.0; }});
-  for (SagittalSignal s : {SagittalSignal::com_over_support_m, SagittalSignal::sagittal_cop_N})
-    cases.push_back({std::string("sagittal_") + to_string(s),
-                     [s](ReflexGains& g) { g.sagittal_on = true; g.sagittal_signal = s; },
-                     [](ReflexGains& g) { g.B_ankle_bis = 0.0; }});
-  for (TorsoSignal s : {TorsoSignal::tilt_pitch_rad, TorsoSignal::gyro_pitch_rate_rad_s})
-    cases.push_back({std::string("torso_") + to_string(s),
-                     [s](ReflexGains& g) { g.torso_on = true; g.torso_signal = s; },
-                     [](ReflexGains& g) { g.B_torso = 0.0; }});
-  cases.push_back({"turning", [](ReflexGains& g) { g.turning_on = true; },
-                   [](ReflexGains& g) { g.turn_alpha_rad = 0.0; g.turn_beta_rad = 0.0; }});
+  const std::vector<std::pair<std::string, std::string>> ankle_gain = {{"eq15", "B"}, {"eq16", "B2_eq16"}, {"eq17", "B_ankle"}};
+  for (const auto& [v, gain] : ankle_gain)
+    for (const char* c : {"foot", "stance", "body", "landing_hold"})
+      for (const char* sign : {"fujitsu", "webots"})
+        cases.push_back({std::string("ankle_") + v + "_" + c + "_" + sign,
+                         {{"ankle", "1"}, {"ankle_variant", v}, {"ankle_c", c}, {"ankle_sign", sign}},
+                         {{gain, "0"}}});
+  for (const char* v : {"eq18", "eq20", "eq21"})
+    cases.push_back({std::string("knee_") + v, {{"knee", "1"}, {"knee_variant", v}}, {{"B_knee_rate", "0"}}});
+  for (const char* sig : {"tilt", "rate"})
+    cases.push_back({std::string("hip_") + sig, {{"hip", "1"}, {"hip_signal", sig}}, {{"B1", "0"}, {"B2", "0"}}});
+  for (const char* sig : {"com", "cop"})
+    cases.push_back({std::string("sagittal_") + sig, {{"sagittal", "1"}, {"sagittal_signal", sig}}, {{"B_ankle_bis", "0"}}});
+  for (const char* sig : {"tilt", "rate"})
+    cases.push_back({std::string("torso_") + sig, {{"torso", "1"}, {"torso_signal", sig}}, {{"B_torso", "0"}}});
+  cases.push_back({"turning", {{"turning", "1"}}, {{"alpha_plus_beta_rad", "0"}}});
   return cases;
 }
+
+std::string reflex_of(const ZeroGainCase& c) { return c.name.substr(0, c.name.find('_')); }
 
 TEST(ReflexSet, ZeroGainIsBitIdenticalToOff) {
   const auto frames = synthetic_frames(600, 7);
   for (const ZeroGainCase& c : zero_gain_cases()) {
-    ReflexGains off;
-    ReflexGains on = off;
-    c.switch_on(on);
-    ReflexGains zero = on;
-    c.zero_gain(zero);
+    const SettingValues off = reflexes();
+    const SettingValues on = with(c.switch_on);
+    const SettingValues zero = with(c.zero_gain, on);
     const auto out_on = run(on, frames);
     EXPECT_TRUE(any_nonzero(out_on)) << c.name << ": the case must exercise the reflex";
     EXPECT_TRUE(bit_identical(run(zero, frames), run(off, frames))) << c.name;
@@ -136,12 +147,10 @@ TEST(ReflexSet, ZeroGainIsBitIdenticalToOffAlongsideOtherReflexes) {
   const auto frames = synthetic_frames(600, 11);
   const auto cases = zero_gain_cases();
   for (const ZeroGainCase& c : cases) {
-    ReflexGains base;
+    SettingValues base = reflexes();
     for (const ZeroGainCase& other : cases)
-      if (other.name.substr(0, 4) != c.name.substr(0, 4)) other.switch_on(base);
-    ReflexGains zero = base;
-    c.switch_on(zero);
-    c.zero_gain(zero);
+      if (reflex_of(other) != reflex_of(c)) base = with(other.switch_on, base);
+    const SettingValues zero = with(c.zero_gain, with(c.switch_on, base));
     EXPECT_TRUE(bit_identical(run(zero, frames), run(base, frames))) << c.name;
   }
 }
@@ -153,9 +162,9 @@ TEST(ReflexSet, EachReflexWritesOnlyItsJoints) {
       {"hip", {Dof::l_ankle2, Dof::r_ankle2}},       {"sagittal", {Dof::l_ankle1, Dof::r_ankle1}},
       {"torso", {Dof::torso}},                       {"turning", {Dof::r_hip3}}};
   for (const auto& [name, dofs] : expected) {
-    ReflexGains g;
+    SettingValues g = reflexes();
     for (const ZeroGainCase& c : zero_gain_cases())
-      if (c.name.rfind(name, 0) == 0) { c.switch_on(g); break; }
+      if (reflex_of(c) == name) { g = with(c.switch_on); break; }
     std::set<Dof> written;
     bool wrote_G = false;
     for (const ReflexOutput& o : run(g, frames)) {
@@ -176,112 +185,97 @@ TEST(ReflexSet, AppliesScalesToThesisGains) {
   SupportPhase support;
   const SupportState s = support.update(f);
 
-  ReflexGains g;
-  g.ankle_on = true;
-  g.ankle_variant = AnkleVariant::eq17_derivative;
-  g.B_ankle = 0.5;
-  g.hip_on = true;
-  g.torso_on = true;
+  const SettingValues g = with({{"ankle", "1"}, {"ankle_variant", "eq17"}, {"B_ankle", "0.5"}, {"hip", "1"}, {"torso", "1"}});
   ReflexSet set(g);
-  const ReflexOutput o = set.step(f, s, 0.0, kDt);
+  const ReflexOutput o = set.step(ReflexInput{f, s, 0.0, kDt});
   EXPECT_NEAR(o.beta_rad[index(Dof::l_ankle2)], -kScaleAnkleEq17 * 0.5 * 20.0 + kScaleHipAnkle * 100.0 * 0.05,
               1e-15);
   EXPECT_NEAR(o.beta_rad[index(Dof::r_ankle2)], kScaleHipAnkle * 100.0 * 0.05, 1e-15);
   EXPECT_NEAR(o.hip2_radius_input_G, -kScaleHipG * 2040.0 * 0.05, 1e-15);
   EXPECT_NEAR(o.beta_rad[index(Dof::torso)], kScaleTorsoTilt * 800.0 * 0.04, 1e-15);
 
-  // A study can override one scale; only that reflex changes.
-  ReflexScales doubled;
-  doubled.ankle_eq17 *= 2.0;
-  ReflexSet set2(g, doubled);
-  const ReflexOutput o2 = set2.step(f, s, 0.0, kDt);
+  // A study can move one calibrated scale; only that reflex changes.
+  SettingValues doubled = g;
+  doubled.set("scale_ankle_eq17", kScaleAnkleEq17Max);
+  ReflexSet set2(doubled);
+  const ReflexOutput o2 = set2.step(ReflexInput{f, s, 0.0, kDt});
   EXPECT_NEAR(o2.beta_rad[index(Dof::l_ankle2)] - o2.beta_rad[index(Dof::r_ankle2)],
-              2.0 * (o.beta_rad[index(Dof::l_ankle2)] - o.beta_rad[index(Dof::r_ankle2)]), 1e-15);
+              kScaleAnkleEq17Max / kScaleAnkleEq17 * (o.beta_rad[index(Dof::l_ankle2)] - o.beta_rad[index(Dof::r_ankle2)]),
+              1e-15);
   EXPECT_EQ(o2.hip2_radius_input_G, o.hip2_radius_input_G);
 }
 
 TEST(ReflexSet, KneeUsesMillisecondDurationAndRateScale) {
-  ReflexGains g;
-  g.B_knee = 300.0;
-  const KneeProfile p = knee_profile_si(g, ReflexScales{});
-  EXPECT_DOUBLE_EQ(p.duration_s, 0.3);
-  EXPECT_DOUBLE_EQ(p.rate_rad_s, kScaleKneeRate * 10.0);
-  EXPECT_DOUBLE_EQ(p.delta_s, 0.1);
+  // One landing of the left foot, then its single support: the plateau is rate x delta and
+  // lasts B_knee ms.
+  const SettingValues g = with({{"knee", "1"}, {"knee_variant", "eq18"}, {"B_knee", "300"}});
+  ReflexSet set(g);
+  SupportPhase support;
+  double peak = 0.0, last_on_s = -1.0;
+  for (int i = 0; i < 100; ++i) {
+    SensorFrame f;
+    f.t_s = i * kDt;
+    for (int k = 0; k < 4; ++k) f.sole_force_N[k] = 17.0;  // left foot only
+    const ReflexOutput o = set.step(ReflexInput{f, support.update(f), 0.0, kDt});
+    const double b = o.beta_rad[index(Dof::l_knee)];
+    peak = std::max(peak, b);
+    if (b > 0) last_on_s = f.t_s;
+  }
+  EXPECT_DOUBLE_EQ(peak, kScaleKneeRate * 10.0 * 0.1);
+  EXPECT_NEAR(last_on_s, 0.29, 1e-9);  // on for 300 ms from the first frame
 }
 
-TEST(ReflexSet, DeterministicAndResettable) {
+TEST(ReflexSet, DeterministicAndRebuiltIdentically) {
   const auto frames = synthetic_frames(300, 5);
-  ReflexGains g;
-  for (const ZeroGainCase& c : zero_gain_cases()) c.switch_on(g);
+  SettingValues g = reflexes();
+  for (const char* name : {"ankle", "knee", "hip", "sagittal", "torso", "turning"}) g.set(name, 1.0);
   EXPECT_TRUE(bit_identical(run(g, frames), run(g, frames)));
+}
 
-  SupportPhase support;
-  ReflexSet set(g);
-  std::vector<ReflexOutput> first, second;
-  for (const auto& f : frames) first.push_back(set.step(f, support.update(f), 0.0, kDt));
-  set.reset();
-  support.reset();
-  for (const auto& f : frames) second.push_back(set.step(f, support.update(f), 0.0, kDt));
-  EXPECT_TRUE(bit_identical(first, second));
+TEST(ReflexSet, BuildsOnlyTheReflexesSwitchedOn) {
+  EXPECT_EQ(ReflexSet(reflexes()).active_count(), 0u);
+  EXPECT_EQ(ReflexSet(with({{"ankle", "1"}, {"torso", "1"}})).active_count(), 2u);
 }
 
 TEST(ReflexSet, RejectsNonPositiveDt) {
-  ReflexSet set(ReflexGains{});
-  EXPECT_THROW(set.step(SensorFrame{}, SupportState{}, 0.0, 0.0), std::invalid_argument);
+  ReflexSet set(reflexes());
+  SensorFrame f;
+  SupportState s;
+  EXPECT_THROW(set.step(ReflexInput{f, s, 0.0, 0.0}), std::invalid_argument);
 }
 
-TEST(ReflexGains, DefaultsAllOff) {
-  const ReflexGains g;
-  EXPECT_FALSE(g.ankle_on || g.knee_on || g.hip_on || g.sagittal_on || g.torso_on || g.turning_on);
-}
-
-TEST(ReflexGains, ParamSpecsNamesDefaultsRanges) {
-  const ReflexGains d;
-  std::set<std::string> names;
-  for (const ParamSpec& s : reflex_param_specs()) {
-    EXPECT_TRUE(names.insert(s.name).second) << "duplicate " << s.name;
-    const double* member = reflex_gain_by_name(d, s.name);
-    ASSERT_NE(member, nullptr) << s.name;
-    EXPECT_EQ(*member, s.default_value) << s.name;
-    EXPECT_LE(s.min_value, s.default_value) << s.name;
-    EXPECT_LE(s.default_value, s.max_value) << s.name;
-    EXPECT_FALSE(s.unit.empty()) << s.name;
-    EXPECT_FALSE(s.help.empty()) << s.name;
+TEST(ReflexRegistry, EveryReflexHasASwitchAndOwnsItsSettings) {
+  const SettingRegistry registry(reflex_settings());
+  for (const ReflexDecl& d : reflex_registry()) {
+    const Setting* sw = registry.find(d.name);
+    ASSERT_NE(sw, nullptr) << d.name;
+    EXPECT_EQ(sw->kind, SettingKind::flag);
+    EXPECT_EQ(sw->default_value, 0.0) << d.name << " is off by default";
+    for (const Setting& s : d.settings) {
+      EXPECT_EQ(s.owner, d.name) << s.name;
+      EXPECT_FALSE(s.section.empty()) << s.name;
+      EXPECT_FALSE(s.help.empty()) << s.name;
+    }
   }
-  for (const char* n : {"B", "B2_eq16", "B_ankle", "B_knee_rate", "delta_knee_s", "B_knee",
-                        "k_knee", "B1", "B2", "B_ankle_bis", "B_torso", "turn_alpha_rad",
-                        "turn_beta_rad"})
-    EXPECT_EQ(names.count(n), 1u) << n;
-  EXPECT_EQ(reflex_gain_by_name(d, "B3"), nullptr);  // one name: B_ankle
 }
 
-TEST(ReflexGains, ThesisMainSettings) {
-  const ReflexGains d;
-  EXPECT_EQ(d.ankle_variant, AnkleVariant::eq17_derivative);
-  EXPECT_DOUBLE_EQ(d.B_ankle, 1.0 / 30.0);
-  EXPECT_EQ(d.B_knee_rate, 10.0);
-  EXPECT_EQ(d.delta_knee_s, 0.1);
-  EXPECT_EQ(d.B_knee, 300.0);
-  EXPECT_EQ(d.B1, 2040.0);
-  EXPECT_EQ(d.B2, 100.0);
-  EXPECT_DOUBLE_EQ(d.B_ankle_bis, 1.0 / 3.0);
-  EXPECT_EQ(d.B_torso, 800.0);
-  EXPECT_EQ(d.sagittal_signal, SagittalSignal::com_over_support_m);
+TEST(ReflexRegistry, ThesisMainSettingsAreTheDefaults) {
+  const SettingValues v = reflexes();
+  EXPECT_EQ(v.choice("ankle_variant"), "eq17");  // "we will keep it in our following simulations" (3.3)
+  EXPECT_DOUBLE_EQ(v.number("B_ankle"), 1.0 / 30.0);
+  EXPECT_EQ(v.choice("knee_variant"), "eq20");
+  EXPECT_DOUBLE_EQ(v.number("B_knee_rate"), 10.0);
+  EXPECT_DOUBLE_EQ(v.number("delta_knee_s"), 0.1);
+  EXPECT_DOUBLE_EQ(v.number("B_knee"), 300.0);
+  EXPECT_DOUBLE_EQ(v.number("B1"), 2040.0);
+  EXPECT_DOUBLE_EQ(v.number("B2"), 100.0);
+  EXPECT_DOUBLE_EQ(v.number("B_torso"), 800.0);
+  EXPECT_NEAR(v.number("alpha_plus_beta_rad") * v.number("turn_alpha_share"), 0.13, 1e-15);
 }
 
-TEST(ReflexGains, SetByNameAndJson) {
-  ReflexGains g;
-  *reflex_gain_by_name(g, "B_knee") = 150.0;
-  g.knee_on = true;
-  const nlohmann::json j = to_json(g);
-  EXPECT_EQ(j.at("B_knee").get<double>(), 150.0);
-  EXPECT_EQ(j.at("knee_on").get<bool>(), true);
-  EXPECT_EQ(j.at("ankle_variant").get<std::string>(), "eq17");
-  EXPECT_EQ(j.at("knee_variant").get<std::string>(), "eq20");
-  EXPECT_EQ(j.at("sagittal_signal").get<std::string>(), "com");
-  EXPECT_EQ(j.at("torso_signal").get<std::string>(), "tilt");
-  for (const ParamSpec& s : reflex_param_specs()) EXPECT_TRUE(j.contains(s.name)) << s.name;
-  EXPECT_EQ(to_json(ReflexScales{}).at("ankle_eq17").get<double>(), kScaleAnkleEq17);
+TEST(ReflexRegistry, ReadingsRestOnAThesisPhrase) {
+  for (const Setting& s : reflex_settings())
+    if (s.section == "readings" || s.section == "scales") EXPECT_FALSE(s.thesis.empty()) << s.name;
 }
 
 }  // namespace

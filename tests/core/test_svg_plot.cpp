@@ -61,7 +61,7 @@ TEST(SvgPlot, WritesTheGaitFigures) {
   if (!fs::exists(default_walk_csv_path())) GTEST_SKIP() << "no reference CSV at " << default_walk_csv_path();
   const fs::path dir = fs::temp_directory_path() / ("walker_gait_figures_" + std::to_string(::getpid()));
   fs::create_directories(dir);
-  write_gait_figures(read_gait_file(default_gait_path()), WalkCsv::read(default_walk_csv_path()), dir.string());
+  write_gait_figures(read_gait_file(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json"), WalkCsv::read(default_walk_csv_path()), dir.string());
   for (int k = 0; k < kDofCount; ++k)
     EXPECT_TRUE(fs::exists(dir / ("gait_" + std::string(kDofThesisNames[k]) + ".svg"))) << kDofThesisNames[k];
   EXPECT_TRUE(fs::exists(dir / "gait_overview.svg"));

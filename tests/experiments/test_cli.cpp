@@ -16,7 +16,8 @@ using walker::testing::Outcome;
 using walker::testing::run_walker;
 
 std::string temp_file(const std::string& name, const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / ("walker_cli_" + name);
+  static const std::filesystem::path dir = walker::testing::fresh_dir("cli");
+  const auto path = dir / name;
   std::ofstream(path) << text;
   return path.string();
 }

@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "experiments/gain_objective.hpp"
-#include "experiments/trial_options.hpp"
+#include "core/gait_file.hpp"
 
 namespace walker {
 namespace {
@@ -115,7 +115,8 @@ TEST(GainObjective, SearchSpaceParsing) {
   EXPECT_NE(message("B_ankle:0.1:50").find("allowed range"), std::string::npos);  // spec max 10
   EXPECT_NE(message("B_ankle:0.1:1,B_ankle:0.2:2").find("twice"), std::string::npos);
   EXPECT_NE(message("B_ankle:0.1:1:cubic").find("cubic"), std::string::npos);
-  EXPECT_NE(message("slope_deg:0:5").find("slope_deg"), std::string::npos);  // a condition, not searchable
+  EXPECT_NE(message("duration_s:1:5").find("duration_s"), std::string::npos);  // set by the search itself
+  EXPECT_NE(message("sensor_delay_steps:0:2").find("sensor_delay_steps"), std::string::npos);  // whole numbers
   EXPECT_NE(message("").find("empty"), std::string::npos);
 }
 
@@ -129,16 +130,21 @@ TEST(GainObjective, ConditionProductOrder) {
   EXPECT_EQ(condition_product({}).size(), 1u);
 }
 
+std::shared_ptr<const LearnedGait> gait() {
+  static const auto g = load_gait(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json");
+  return g;
+}
+
 TEST(GainObjective, TrialObjectiveRunsAndScoresARealTrial) {
-  TrialContext ctx{load_gait(default_gait_path()), default_trial_options()};
+  TrialContext ctx{gait()};
   TrialSetup base;
-  base.condition.speed = 1.0;
-  base.condition.duration_s = 1.0;
+  base.set("speed", 1.0);
+  base.set("duration_s", 1.0);
   const EvaluateFn f = make_trial_objective(base, ScoreSettings{}, ctx);
   ParamRow row;
-  row.values = {{"B_ankle", 0.1}, {"ankle", 1.0}};
+  row.values = {{"ankle", 1.0}, {"B_ankle", 0.1}};
   const Evaluation e = f(row, 0);
-  EXPECT_EQ(e.status, "ok");  // the open-loop gait stands the first second
+  EXPECT_EQ(e.status, "walking");  // the open-loop gait stands the first second
   EXPECT_GT(e.score, 1.0);
   EXPECT_DOUBLE_EQ(e.detail.at("walk_time_s").get<double>(), 1.0);
   ParamRow bad;
@@ -147,10 +153,11 @@ TEST(GainObjective, TrialObjectiveRunsAndScoresARealTrial) {
 }
 
 TEST(GainObjective, GainSearchIsDeterministicAcrossThreadCounts) {
-  TrialContext ctx{load_gait(default_gait_path()), default_trial_options()};
+  TrialContext ctx{gait()};
   GainSearchSpec spec;
-  spec.base.gains.ankle_on = spec.base.gains.knee_on = true;
-  spec.base.condition.speed = 1.2;
+  spec.base.set("ankle", 1.0);
+  spec.base.set("knee", 1.0);
+  spec.base.set("speed", 1.2);
   spec.conditions = condition_product({{"start_phase_rad", {0.0, 1.0}}});
   spec.space = parse_search_space("B_ankle:0.01:3:log,B_knee:10:1000:log");
   spec.search_duration_s = 3.0;
@@ -175,8 +182,8 @@ TEST(GainObjective, GainSearchIsDeterministicAcrossThreadCounts) {
   ASSERT_EQ(a.per_condition.size(), 2u);
   EXPECT_EQ(a.per_condition[0].phase_trials.size(), 2u);
   EXPECT_TRUE(a.per_condition[1].phase_trials.empty());
-  EXPECT_DOUBLE_EQ(a.per_condition[1].resolved.start_phase_rad, 1.0);
-  EXPECT_DOUBLE_EQ(a.per_condition[0].resolved.duration_s, 3.5);
+  EXPECT_DOUBLE_EQ(a.per_condition[1].resolved.number("start_phase_rad"), 1.0);
+  EXPECT_DOUBLE_EQ(a.per_condition[0].resolved.number("duration_s"), 3.5);
   spec.space.check_row(a.best);
   // A name both searched and set by a condition is refused.
   spec.conditions = condition_product({{"speed", {1.2}}});

@@ -23,12 +23,6 @@ namespace {
 using walker::testing::Outcome;
 using walker::testing::run_walker;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("walker_optimize_cli_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
 
 nlohmann::json read(const fs::path& f) {
   std::ifstream in(f);
@@ -36,13 +30,13 @@ nlohmann::json read(const fs::path& f) {
 }
 
 const std::string kTiny =
-    "optimize --quiet --speeds 1.2 --ankle --knee --budget 8 --search_duration_s 3 --final_duration_s 3.5 "
+    "optimize --quiet --speed 1.2 --ankle --knee --budget 8 --search_duration_s 3 --final_duration_s 3.5 "
     "--finalists 2 --check_phases_rad 0.5,2.5 --space B_ankle:0.01:3:log,B_knee:10:1000:log";
 
 }  // namespace
 
 TEST(OptimizeCli, SameSeedSameHistoryWhateverTheThreads) {
-  const fs::path d = fresh_dir("repro");
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_repro");
   const Outcome a = run_walker(kTiny + " --seed 4 --threads 1 --out " + (d / "a.json").string());
   ASSERT_EQ(a.code, 0) << a.output;
   const Outcome b = run_walker(kTiny + " --seed 4 --threads 2 --out " + (d / "b.json").string());
@@ -76,7 +70,7 @@ TEST(OptimizeCli, SameSeedSameHistoryWhateverTheThreads) {
 }
 
 TEST(OptimizeCli, BadSpaceIsAUsageError) {
-  const fs::path d = fresh_dir("bad");
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_bad");
   const std::string out = " --out " + (d / "x.json").string();
   for (const char* bad : {"B_ankle:0.001", "B_fake:1:2", "B_ankle:0:3:log", "B_ankle:2:1", "B_ankle:1:2:cubic",
                                  "B_ankle:1:2,B_ankle:1:3"}) {
@@ -86,24 +80,24 @@ TEST(OptimizeCli, BadSpaceIsAUsageError) {
   }
   Outcome o = run_walker("optimize --quiet --budget 2 --space B_fake:1:2" + out);
   EXPECT_NE(o.output.find("B_fake"), std::string::npos) << o.output;
-  o = run_walker("optimize --quiet --budget 2 --speeds 1.2 --space speed:1:1.3" + out);
+  o = run_walker("optimize --quiet --budget 2 --speed 1.2 --space speed:1:1.3" + out);
   EXPECT_EQ(o.code, 2) << o.output;
-  o = run_walker("optimize --quiet --budget 2 --speeds 1.2,abc" + out);
+  o = run_walker("optimize --quiet --budget 2 --speed 1.2,abc" + out);
   EXPECT_EQ(o.code, 2);
-  EXPECT_NE(o.output.find("--speeds"), std::string::npos);
+  EXPECT_NE(o.output.find("--speed"), std::string::npos);
   o = run_walker("optimize --quiet --budget 2 --aggregate median" + out);
   EXPECT_EQ(o.code, 2);
   EXPECT_FALSE(fs::exists(d / "x.json"));
 }
 
 TEST(OptimizeCli, ConfigFileIsStrict) {
-  const fs::path d = fresh_dir("config");
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_config");
   const fs::path good = d / "good.json", bad = d / "bad.json";
-  std::ofstream(good) << R"({"reflexes": {"ankle": true}, "conditions": {"speeds": [1.2, 1.25]},
+  std::ofstream(good) << R"({"reflexes": {"ankle": true}, "conditions": {"speed": [1.2, 1.25]},
     "space": [{"name": "B_ankle", "lower": 0.01, "upper": 3, "scale": "log"}],
     "budget": 4, "seed": 2, "search_duration_s": 3, "final_duration_s": 3, "finalists": 1,
     "check_phases_rad": [0.5], "aggregate": "min"})";
-  std::ofstream(bad) << R"({"conditions": {"speeds": [1.2]}, "budgett": 4})";
+  std::ofstream(bad) << R"({"conditions": {"speed": [1.2]}, "budgett": 4})";
   Outcome o = run_walker("optimize --quiet --config " + good.string() + " --out " + (d / "g.json").string());
   ASSERT_EQ(o.code, 0) << o.output;
   const nlohmann::json j = read(d / "g.json");
@@ -126,7 +120,7 @@ TEST(OptimizeCli, HelpDocumentsTheObjective) {
 }
 
 TEST(ScalingLawsCli, QuickRunWritesJsonAndFigure) {
-  const fs::path d = fresh_dir("scaling");
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_scaling");
   const Outcome o = run_walker("scaling-laws --quick --quiet --threads 2 --out " + d.string());
   ASSERT_EQ(o.code, 0) << o.output;
   ASSERT_TRUE(fs::exists(d / "scaling_laws.json"));
@@ -147,7 +141,7 @@ TEST(ScalingLawsCli, QuickRunWritesJsonAndFigure) {
 }
 
 TEST(RecordsCli, QuickRunWritesRecords) {
-  const fs::path d = fresh_dir("records");
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_records");
   const Outcome o = run_walker("records --quick --quiet --threads 2 --out " + d.string());
   ASSERT_EQ(o.code, 0) << o.output;
   ASSERT_TRUE(fs::exists(d / "records.json"));

@@ -27,16 +27,11 @@ nlohmann::json rows_of(const fs::path& file) {
 
 const std::string kTables = "baseline_no_feedback,static_foot_force_sum,reflex_combinations,turning,reduced_gravity";
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("walker_reproduce_" + name);
-  fs::remove_all(d);
-  return d;
-}
 
 }  // namespace
 
 TEST(Reproduce, QuickRunWritesTablesAndReport) {
-  const fs::path out = fresh_dir("all");
+  const fs::path out = walker::testing::fresh_dir("reproduce_all");
   const Outcome o = run_walker("reproduce --quick --no_figures --out " + out.string());
   ASSERT_EQ(o.code, 0) << o.output;
   EXPECT_TRUE(fs::exists(out / "REPORT.md"));
@@ -50,7 +45,7 @@ TEST(Reproduce, QuickRunWritesTablesAndReport) {
 }
 
 TEST(Reproduce, OneAndTwoThreadsGiveIdenticalResults) {
-  const fs::path a = fresh_dir("t1"), b = fresh_dir("t2");
+  const fs::path a = walker::testing::fresh_dir("reproduce_t1"), b = walker::testing::fresh_dir("reproduce_t2");
   ASSERT_EQ(run_walker("reproduce --quick --no_figures --threads 1 --only " + kTables + " --out " + a.string()).code, 0);
   ASSERT_EQ(run_walker("reproduce --quick --no_figures --threads 2 --only " + kTables + " --out " + b.string()).code, 0);
   for (const auto& entry : fs::directory_iterator(a)) {
@@ -60,7 +55,7 @@ TEST(Reproduce, OneAndTwoThreadsGiveIdenticalResults) {
 }
 
 TEST(Reproduce, ResumeRedoesNothing) {
-  const fs::path d = fresh_dir("resume");
+  const fs::path d = walker::testing::fresh_dir("reproduce_resume");
   Outcome first = run_walker("reproduce --quick --no_figures --keep_checkpoint --only " + kTables + " --out " + d.string());
   ASSERT_EQ(first.code, 0) << first.output;
   const std::string before = rows_of(d / "turning.json").dump();
@@ -71,14 +66,14 @@ TEST(Reproduce, ResumeRedoesNothing) {
 }
 
 TEST(Reproduce, UnknownTableIsAUsageError) {
-  const Outcome o = run_walker("reproduce --quick --only no_such_table --out " + fresh_dir("bad").string());
+  const Outcome o = run_walker("reproduce --quick --only no_such_table --out " + walker::testing::fresh_dir("reproduce_bad").string());
   EXPECT_EQ(o.code, 2);
   EXPECT_NE(o.output.find("no_such_table"), std::string::npos);
 }
 
 TEST(Reproduce, PhysicsStudySmoke) {
   if (!fs::exists(WALKER_REFERENCE_DIR "/hoap2_walk.csv")) GTEST_SKIP() << "no walk CSV beside the checkout";
-  const fs::path d = fresh_dir("study");
+  const fs::path d = walker::testing::fresh_dir("reproduce_study");
   const Outcome o = run_walker("physics-study --quick --out " + (d / "study.json").string());
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_TRUE(fs::exists(d / "study.json"));

@@ -5,16 +5,21 @@
 #include <fstream>
 
 #include "experiments/table_runner.hpp"
-#include "experiments/trial_options.hpp"
+#include "core/gait_file.hpp"
+#include "search/trial_json.hpp"
+#include "sim/trial.hpp"
 
 using namespace walker;
 
 namespace {
 
 ExperimentSpec spec_from(const std::string& text) {
-  const auto path = std::filesystem::temp_directory_path() / "walker_table_runner_spec.json";
-  std::ofstream(path) << text;
-  return read_experiment_spec(path.string());
+  return experiment_spec_from_json(parse_json_text(text, "test.json"), "test.json");
+}
+
+std::shared_ptr<const LearnedGait> gait() {
+  static const auto g = load_gait(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json");
+  return g;
 }
 
 }  // namespace
@@ -23,7 +28,7 @@ TEST(TableRunner, RepeatsReportTheMedianOverStartPhases) {
   const ExperimentSpec s = spec_from(R"({
     "id": "speed_1.2_knee", "kind": "trials", "assumptions": ["test"],
     "base": {"condition": {"speed": 1.2, "duration_s": 8}, "reflexes": {"knee": true}},
-    "rows": [{"B_knee": 600}, {"B_knee": 100}]
+    "rows": [{"B_knee": 600}, {"B_knee": 100}], "thesis": {"table": "speed_1.2_knee"}
   })");
   const nlohmann::json thesis = nlohmann::json::parse(R"([{"id": "speed_1.2_knee", "section": "4.1",
       "rows": [{"B_knee": 600, "walk_time_s": 5}, {"B_knee": 100, "walk_time_s": "inf"}]}])");
@@ -31,7 +36,7 @@ TEST(TableRunner, RepeatsReportTheMedianOverStartPhases) {
   o.threads = 2;
   o.show_progress = false;
   o.repeats = 3;
-  const TableRunOutput out = run_tables({s}, thesis, load_gait(default_gait_path()), o);
+  const TableRunOutput out = run_tables({s}, thesis, gait(), o);
   ASSERT_EQ(out.tables.size(), 1u);
   EXPECT_EQ(out.jobs, 6u);
   const auto& rows = out.tables[0]["rows"];
@@ -51,10 +56,34 @@ TEST(TableRunner, RepeatsReportTheMedianOverStartPhases) {
   EXPECT_TRUE(out.tables[0]["agreement"].contains("walks_on_agreement_share"));
 }
 
-TEST(TableRunner, ScalingLawSetsTheThesisGains) {
-  TrialSetup s;
-  apply_thesis_scaling_law(s, 1.2);
-  EXPECT_DOUBLE_EQ(s.gains.B_ankle_bis, 0.1 * 1.44);
-  EXPECT_DOUBLE_EQ(s.gains.B_ankle, 0.1 * 1.2 * 1.2 * 1.2);
-  EXPECT_DOUBLE_EQ(s.gains.B_knee, std::pow(500.0, 1.0 / 1.44));
+TEST(TableRunner, RowSetupsRunAgainBitForBit) {
+  // Each row's "setup" is the exact trial of its first repeat: read back, it gives its result.
+  const ExperimentSpec s = spec_from(R"({"id": "t", "base": {"condition": {"speed": 1.1, "duration_s": 3},
+      "reflexes": {"ankle": true}}, "rows": [{"B_ankle": 0.2, "ankle_variant": "eq17"}, {"ankle": false}]})");
+  TableRunOptions o;
+  o.show_progress = false;
+  o.repeats = 2;
+  o.model.set_text("physics", "webots");
+  const TableRunOutput out = run_tables({s}, nlohmann::json::array(), gait(), o);
+  for (const auto& row : out.tables[0]["rows"]) {
+    ConfigReader cfg(nlohmann::json::parse(row["setup"].dump()), "row");
+    TrialSetup again;
+    again.read(cfg);
+    cfg.finish();
+    EXPECT_EQ(again.choice("physics"), "webots") << "the model is part of the row's setup";
+    const TrialResult r = run_trial(hoap2_model(), gait(), again);
+    EXPECT_EQ(nlohmann::json::parse(to_json(r).dump()), nlohmann::json::parse(row["result"].dump()));
+  }
+}
+
+TEST(TableRunner, TheModelUnderliesEveryRowAndEntersTheIdentity) {
+  const ExperimentSpec s = spec_from(R"({"id": "t", "base": {"condition": {"duration_s": 1}}, "rows": [{}]})");
+  TableRunOptions a, b;
+  a.show_progress = b.show_progress = false;
+  b.model.set_text("ankle_c", "body");
+  const TableRunOutput x = run_tables({s}, nlohmann::json::array(), gait(), a);
+  const TableRunOutput y = run_tables({s}, nlohmann::json::array(), gait(), b);
+  EXPECT_NE(x.identity.at("jobs"), y.identity.at("jobs"));
+  EXPECT_EQ(x.identity.at("gait"), y.identity.at("gait"));
+  EXPECT_EQ(x.identity.at("model"), y.identity.at("model"));
 }

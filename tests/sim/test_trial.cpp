@@ -1,4 +1,4 @@
-// The walker kernel: run_trial is a pure function of (model, gait, condition, gains, options).
+// The walker kernel: run_trial is a pure function of (model, gait, setup).
 #include <gtest/gtest.h>
 
 #include <cstring>
@@ -11,14 +11,20 @@ using namespace walker;
 namespace {
 
 std::shared_ptr<const LearnedGait> gait() {
-  static const auto g = std::make_shared<const LearnedGait>(read_gait_file(default_gait_path()));
+  static const auto g = load_gait(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json");
   return g;
 }
 
-TrialOptions recorded() {
-  TrialOptions o;
+RecordOptions recorded() {
+  RecordOptions o;
   o.record = true;
   return o;
+}
+
+TrialSetup setup(const std::vector<std::pair<std::string, std::string>>& values) {
+  TrialSetup s;
+  for (const auto& [name, text] : values) s.set_text(name, text);
+  return s;
 }
 
 bool same_recording(const TrialRecording& a, const TrialRecording& b) {
@@ -34,49 +40,49 @@ bool same_recording(const TrialRecording& a, const TrialRecording& b) {
 }  // namespace
 
 TEST(Trial, NoReflexesAtSpeed11FallsBefore60s) {
-  Condition c;
-  c.speed = 1.1;
-  const TrialResult r = run_trial(hoap2_model(), gait(), c, ReflexGains{}, TrialOptions{});
+  const TrialResult r = run_trial(hoap2_model(), gait(), setup({{"speed", "1.1"}}));
   EXPECT_EQ(r.status, TrialStatus::fell);
   EXPECT_LT(r.walk_time_s, 60.0);
   EXPECT_GT(r.walk_time_s, 1.0);  // not a broken start
 }
 
 TEST(Trial, ZeroGainIsTheReflexSwitchedOff) {
-  Condition c;
-  c.speed = 1.1;
-  c.duration_s = 6.0;
-  ReflexGains off;
-  off.hip_on = true;  // something else on, so the trial is not trivially the open loop
-  const TrialResult base = run_trial(hoap2_model(), gait(), c, off, recorded());
-  for (const char* which : {"ankle", "sagittal", "torso"}) {
-    ReflexGains g = off;
-    if (std::string(which) == "ankle") g.ankle_on = true, g.B_ankle = 0.0;
-    if (std::string(which) == "sagittal") g.sagittal_on = true, g.B_ankle_bis = 0.0;
-    if (std::string(which) == "torso") g.torso_on = true, g.B_torso = 0.0;
-    const TrialResult r = run_trial(hoap2_model(), gait(), c, g, recorded());
-    EXPECT_TRUE(same_recording(*base.recording, *r.recording)) << which;
-    EXPECT_EQ(base.walk_time_s, r.walk_time_s) << which;
+  // Something else on, so the trial is not trivially the open loop.
+  const TrialSetup off = setup({{"speed", "1.1"}, {"duration_s", "6"}, {"hip", "1"}});
+  const TrialResult base = run_trial(hoap2_model(), gait(), off, recorded());
+  for (const auto& [reflex, gain] : std::vector<std::pair<std::string, std::string>>{
+           {"ankle", "B_ankle"}, {"sagittal", "B_ankle_bis"}, {"torso", "B_torso"}}) {
+    TrialSetup g = off;
+    g.set(reflex, 1.0);
+    g.set(gain, 0.0);
+    const TrialResult r = run_trial(hoap2_model(), gait(), g, recorded());
+    EXPECT_TRUE(same_recording(*base.recording, *r.recording)) << reflex;
+    EXPECT_EQ(base.walk_time_s, r.walk_time_s) << reflex;
   }
   // And a nonzero gain does change the trial.
-  ReflexGains g = off;
-  g.ankle_on = true;
-  g.B_ankle = 1.0;
-  EXPECT_FALSE(same_recording(*base.recording, *run_trial(hoap2_model(), gait(), c, g, recorded()).recording));
+  TrialSetup g = off;
+  g.set("ankle", 1.0);
+  g.set("B_ankle", 1.0);
+  EXPECT_FALSE(same_recording(*base.recording, *run_trial(hoap2_model(), gait(), g, recorded()).recording));
+}
+
+TEST(Trial, RecordingDoesNotChangeTheResult) {
+  const TrialSetup s = setup({{"speed", "1.1"}, {"duration_s", "5"}, {"ankle", "1"}, {"knee", "1"}});
+  const TrialResult a = run_trial(hoap2_model(), gait(), s);
+  const TrialResult b = run_trial(hoap2_model(), gait(), s, recorded());
+  EXPECT_EQ(a.walk_time_s, b.walk_time_s);
+  EXPECT_EQ(a.energy_J, b.energy_J);
+  EXPECT_EQ(a.distance_m, b.distance_m);
 }
 
 TEST(Trial, RepeatedAndConcurrentRunsAreIdentical) {
-  Condition c;
-  c.speed = 1.1;
-  c.duration_s = 5.0;
-  ReflexGains g;
-  g.hip_on = g.knee_on = true;
-  const TrialResult a = run_trial(hoap2_model(), gait(), c, g, recorded());
-  Condition other = c;
-  other.speed = 1.3;
+  const TrialSetup s = setup({{"speed", "1.1"}, {"duration_s", "5"}, {"hip", "1"}, {"knee", "1"}});
+  const TrialResult a = run_trial(hoap2_model(), gait(), s, recorded());
+  TrialSetup other = s;
+  other.set("speed", 1.3);
   TrialResult b, d;
-  std::thread t1([&] { b = run_trial(hoap2_model(), gait(), c, g, recorded()); });
-  std::thread t2([&] { d = run_trial(hoap2_model(), gait(), other, g, recorded()); });
+  std::thread t1([&] { b = run_trial(hoap2_model(), gait(), s, recorded()); });
+  std::thread t2([&] { d = run_trial(hoap2_model(), gait(), other, recorded()); });
   t1.join();
   t2.join();
   EXPECT_TRUE(same_recording(*a.recording, *b.recording));
@@ -85,20 +91,32 @@ TEST(Trial, RepeatedAndConcurrentRunsAreIdentical) {
 }
 
 TEST(Trial, SpeedOneWalksTheWholeTrialForward) {
-  // The learned real walk at its own speed: the cross-check against reality.
-  Condition c;
-  c.speed = 1.0;
-  c.duration_s = 20.0;
-  const TrialResult r = run_trial(hoap2_model(), gait(), c, ReflexGains{}, TrialOptions{});
-  EXPECT_EQ(r.status, TrialStatus::walking);
-  EXPECT_GT(r.distance_m, 0.8);  // ~0.09 m/s
+  // The learned real walk at its own speed: the cross-check against reality, in both profiles.
+  for (const char* profile : {"converged", "webots"}) {
+    const TrialResult r = run_trial(hoap2_model(), gait(), setup({{"duration_s", "20"}, {"physics", profile}}));
+    EXPECT_EQ(r.status, TrialStatus::walking) << profile;
+    EXPECT_GT(r.distance_m, 0.8) << profile;  // ~0.09 m/s
+  }
 }
 
 TEST(Trial, BackwardsWalksBackwards) {
-  Condition c;
-  c.speed = 1.0;
-  c.backwards = true;
-  c.duration_s = 15.0;
-  const TrialResult r = run_trial(hoap2_model(), gait(), c, ReflexGains{}, TrialOptions{});
+  const TrialResult r = run_trial(hoap2_model(), gait(), setup({{"backwards", "1"}, {"duration_s", "15"}}));
   EXPECT_LT(r.distance_m, 0.0);
+}
+
+TEST(Trial, WebotsProfileStepsOncePerControlStep) {
+  const TrialSetup s = setup({{"physics", "webots"}, {"duration_s", "2"}});
+  EXPECT_EQ(s.steps_per_control(), 1);
+  EXPECT_DOUBLE_EQ(s.number("dt_s"), 0.025);
+  EXPECT_EQ(s.number("sensor_delay_steps"), 1.0);
+  EXPECT_NEAR(s.number("contact_stiffness_N_m"), 0.5 / (0.025 * 0.001), 1e-6);  // softERP 0.5 / softCFM 0.001
+  EXPECT_NEAR(s.number("contact_damping_Ns_m"), 0.5 / 0.001, 1e-9);
+  const TrialResult r = run_trial(hoap2_model(), gait(), s);
+  EXPECT_EQ(r.physics_steps, 80);  // 2 s of 25 ms steps
+}
+
+TEST(Trial, ControlStepMustBeAWholeMultipleOfThePhysicsStep) {
+  EXPECT_THROW(setup({{"control_dt_s", "0.012"}}).steps_per_control(), std::invalid_argument);
+  EXPECT_THROW(run_trial(hoap2_model(), gait(), setup({{"control_dt_s", "0.012"}})), std::invalid_argument);
+  EXPECT_EQ(setup({{"control_dt_s", "0.02"}}).steps_per_control(), 4);
 }
