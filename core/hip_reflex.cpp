@@ -33,6 +33,12 @@ ReflexDecl hip_reflex_decl() {
           .in("readings")
           .rests_on("alpha is the value measured by the gyroscope (in radians) (3.5)")
           .explain({"torso roll w.r.t. gravity, rad", "gyro roll rate, rad/s"}),
+      Setting::choice("hip_sense", {"restore", "reverse"}, 0, "the sense of the hip2/ankle2 pair")
+          .in("readings")
+          .rests_on("the hip2 reflex was accompanied by a reflex that tilts the corresponding ankle2 joint in the "
+                    "opposite direction (3.5)")
+          .explain({"the ankle2 correction rolls the torso back upright (G shrinks the hip2 cycle leaning right)",
+                    "both senses flipped"}),
       Setting::number("B1", "thesis", 2040.0, 0.0, 5000.0,
                       "eq. 22 hip2 radius input G = B1 x alpha (x scale_gyro); thesis useful 1500..2700")
           .in("gains"),
@@ -43,8 +49,9 @@ ReflexDecl hip_reflex_decl() {
   for (Setting& s : d.settings) s.of("hip");
   d.make = [](const SettingValues& v) {
     const double unit = v.number("scale_gyro");
+    const double sense = v.choice("hip_sense") == "reverse" ? -1.0 : 1.0;
     return std::make_unique<HipReflex>(static_cast<TiltSignal>(static_cast<int>(v.value("hip_signal"))),
-                                       unit * v.number("B1"), unit * v.number("B2"));
+                                       sense * unit * v.number("B1"), sense * unit * v.number("B2"));
   };
   return d;
 }

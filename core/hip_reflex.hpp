@@ -36,6 +36,10 @@ struct HipReflexOutput {
 
 HipReflexOutput hip_reflex(double k_G_per_rad, double k_ankle_rad_per_rad, double tilt_roll_rad);
 
+// The sense of the pair (setting hip_sense): "restore" as above, or "reverse", both signs flipped
+// (the thesis fixes only that hip2 and ankle2 act in opposite senses).
+enum class HipSense { restore, reverse };
+
 class HipReflex : public Reflex {
  public:
   HipReflex(TiltSignal signal, double k_G, double k_ankle) : signal_(signal), k_G_(k_G), k_ankle_(k_ankle) {}

@@ -49,16 +49,20 @@ void KneeReflex::reset() {
 
 std::array<double, 2> KneeReflex::step(const SupportState& support) {
   std::array<double, 2> beta{};
-  for (Side side : {Side::left, Side::right}) {
-    const int i = foot_index(side);
+  for (int k = 0; k < 2; ++k) {
     // Profile over: exactly 0 from here, and free to fire again in this very step.
-    if (active_[i] && support.t_s - t0_s_[i] >= knee_profile_end_s(profile_)) active_[i] = false;
-    if (!active_[i] && support.events.single_support_start[i] && support.landed_last(side)) {
-      active_[i] = true;
-      t0_s_[i] = support.single_support_start_t_s[i];
-    }
-    if (active_[i]) beta[i] = knee_profile_rad(profile_, support.t_s - t0_s_[i]);
+    if (active_[k] && support.t_s - t0_s_[k] >= knee_profile_end_s(profile_)) active_[k] = false;
   }
+  for (Side side : {Side::left, Side::right}) {
+    const int f = foot_index(side);
+    if (!(support.events.single_support_start[f] && support.landed_last(side))) continue;
+    const int knee = leg_ == KneeLeg::stance ? f : 1 - f;
+    if (active_[knee]) continue;
+    active_[knee] = true;
+    t0_s_[knee] = support.single_support_start_t_s[f];
+  }
+  for (int k = 0; k < 2; ++k)
+    if (active_[k]) beta[k] = knee_profile_rad(profile_, support.t_s - t0_s_[k]);
   return beta;
 }
 
@@ -76,6 +80,12 @@ ReflexDecl knee_reflex_decl() {
       Setting::choice("knee_variant", {"eq18", "eq20", "eq21"}, 1,
                       "eq. 18 step, eq. 20 ramp (the thesis's choice), eq. 21 sigmoid")
           .in("variants"),
+      Setting::choice("knee_leg", {"stance", "swing"}, 0, "which knee bends when single support begins")
+          .in("readings")
+          .rests_on("as soon as a single support phase begins, the robot bends its landing knee to soften the landing; "
+                    "due to this knee flexion, the robot foot impacts the ground with a greater contact area (3.4)")
+          .explain({"the knee of the leg that has just landed and carries the robot",
+                    "the knee of the leg that has just lifted and will land next"}),
       Setting::number("B_knee_rate", "thesis", 10.0, 0.0, 50.0,
                       "eq. 20 flexion rate B (thesis 10), x scale_knee_rate -> rad/s; plateau = rate x delta")
           .in("gains"),
@@ -99,7 +109,7 @@ ReflexDecl knee_reflex_decl() {
     p.delta_s = v.number("delta_knee_s");
     p.duration_s = kKneeDurationSecondsPerMs * v.number("B_knee");
     p.k_per_s = v.number("k_knee");
-    return std::make_unique<KneeReflex>(p);
+    return std::make_unique<KneeReflex>(p, static_cast<KneeLeg>(static_cast<int>(v.value("knee_leg"))));
   };
   return d;
 }

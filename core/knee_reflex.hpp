@@ -23,6 +23,13 @@ namespace walker {
 
 enum class KneeVariant { eq18_step, eq20_ramp, eq21_sigmoid };
 
+// Which knee bends when single support begins on foot f (setting knee_leg): the thesis's "the
+// robot bends its landing knee to soften the landing" and "due to this knee flexion, the robot
+// foot impacts the ground with a greater contact area" fit either
+//   stance: f's own knee, the leg that has just landed and now carries the robot, or
+//   swing:  the other knee, of the leg that has just lifted and will land next.
+enum class KneeLeg { stance, swing };
+
 struct KneeProfile {
   KneeVariant variant = KneeVariant::eq20_ramp;
   double rate_rad_s = 1.0;
@@ -38,13 +45,14 @@ double knee_profile_rad(const KneeProfile& p, double tau_s);
 // delta + eps + 40/k (eq. 21: both sigmoids have rounded to 1.0 there, so nothing is cut).
 double knee_profile_end_s(const KneeProfile& p);
 
-// Both knees. Trigger for leg f: events.single_support_start[f] and f is the landing leg
+// Both knees. Trigger on foot f: events.single_support_start[f] and f is the landing leg
 // (support.landed_last(f)), so a brushing touch of the swing foot that ends in single support on
-// the old stance foot does not fire. A trigger while f's profile is still running is ignored (a
-// restart would jump beta); the profile runs to its end, then f can fire again.
+// the old stance foot does not fire. The trigger bends f's knee (stance) or the other (swing).
+// A trigger while that knee's profile is still running is ignored (a restart would jump beta);
+// the profile runs to its end, then the knee can fire again.
 class KneeReflex : public Reflex {
  public:
-  explicit KneeReflex(const KneeProfile& profile) : profile_(profile) {}
+  explicit KneeReflex(const KneeProfile& profile, KneeLeg leg = KneeLeg::stance) : profile_(profile), leg_(leg) {}
   // beta for [left knee, right knee], rad.
   std::array<double, 2> step(const SupportState& support);
   void step(const ReflexInput& in, ReflexOutput& out) override;
@@ -54,6 +62,7 @@ class KneeReflex : public Reflex {
 
  private:
   KneeProfile profile_;
+  KneeLeg leg_;
   std::array<bool, 2> active_{};
   std::array<double, 2> t0_s_{kNever_s, kNever_s};
 };

@@ -12,6 +12,8 @@ std::vector<OptionSpec> batch_options(const BatchRequest& d) {
        OptionSpec::whole({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
        OptionSpec::whole({"repeats", "1", 0, 0, 64,
                           "trials per row at CPG start phases 2 pi k / repeats (0: the spec's, else 3; 1 with --quick)"}),
+       OptionSpec::whole({"fragile_repeats", "1", 0, 0, 64,
+                          "rows whose start phases disagree run again at this many phases in all (0 = never)"}),
        OptionSpec::flag("quick", "short smoke version: the spec's quick_duration_s, 3-point frequency grids, 1 start phase"),
        OptionSpec::flag("resume", "continue an interrupted run from its checkpoint in the output folder"),
        OptionSpec::flag("force", "start over although an interrupted run's checkpoint exists"),
@@ -25,6 +27,7 @@ void read_batch_options(const CliArgs& args, const Args& argv, const std::string
   r.out_dir = args.text("out");
   r.run.threads = args.integer("threads");
   r.run.repeats = args.integer("repeats");
+  r.run.fragile_repeats = args.integer("fragile_repeats");
   r.run.quick = args.flag("quick");
   r.run.resume = args.flag("resume");
   r.force = args.flag("force");
@@ -32,7 +35,7 @@ void read_batch_options(const CliArgs& args, const Args& argv, const std::string
   r.keep_checkpoint = args.flag("keep_checkpoint");
   r.figures = !args.flag("no_figures");
   apply_setup_options(args, r.run.model, model_sections());
-  require_effective(r.run.model);
+  // Whether each model setting acts is checked against the rows (reproduce, run_sweep).
   try {
     r.run.model.steps_per_control();
   } catch (const std::invalid_argument& e) {

@@ -6,6 +6,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"reproduce", "run the thesis tables and write results/ side by side with the thesis", cmd_reproduce},
       {"sweep", "run one experiment spec of your own (rows, ranges, products over any setting)", cmd_sweep},
+      {"fidelity", "which readings and physics reproduce the thesis: the fidelity study", cmd_fidelity},
       {"run", "one closed-loop trial (CPG + reflexes) under one condition", cmd_run},
       {"learn", "learn the CPG from the walk file and write the gait file", cmd_learn},
       {"stand", "stand still and report mass and the eight sole sensors", cmd_stand},

@@ -10,6 +10,7 @@
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
 #include "experiments/cli_args.hpp"
+#include "experiments/fidelity_study.hpp"
 #include "experiments/records_report.hpp"
 #include "experiments/report.hpp"
 #include "experiments/sweep_report.hpp"
@@ -97,6 +98,13 @@ std::string model_summary(const TrialSetup& model) {
   return s.empty() ? "the defaults" : s;
 }
 
+// A model setting that acts in none of the rows would do nothing: an input error.
+void require_model_acts(const std::vector<ExperimentSpec>& specs, const TrialSetup& model) {
+  for (const std::string& name : idle_model_settings(specs, model))
+    throw UsageError("--" + name + " does nothing in any row of this run (" +
+                     row_setup(specs.at(0), 0, model).why_idle(name) + " in every row)");
+}
+
 void print_warnings(const TableRunOutput& run) {
   for (const auto& w : run.warnings) std::cerr << "walker: warning: " << w << "\n";
 }
@@ -120,6 +128,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   std::vector<ExperimentSpec> chosen;
   for (const auto& s : all_specs)
     if (std::find(selected.begin(), selected.end(), s.id) != selected.end()) chosen.push_back(s);
+  require_model_acts(chosen, r.run.model);
   const auto gait = load_gait(r.gait_path);
 
   prepare_out_dir(r.out_dir);
@@ -165,7 +174,8 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   info["resumed"] = out.run.resumed;
   info["wall_time_s"] = out.run.wall_time_s;
   write_text_atomic(r.out_dir + "/REPORT.md",
-                    render_report(all, order, info, out.findings, figures, render_records_section(r.out_dir)));
+                    render_report(all, order, info, out.findings, figures,
+                                  render_fidelity_section(r.out_dir) + "\n" + render_records_section(r.out_dir)));
   out.written.push_back("REPORT.md");
   if (!r.keep_checkpoint) fs::remove(run.checkpoint_path);
   return out;
@@ -181,6 +191,7 @@ BatchOutcome run_sweep(const SweepRequest& r) {
       throw ConfigError(r.spec_path, "thesis.table", "'" + spec.thesis_table + "' is not a thesis table");
     thesis_tables = doc.at("tables");
   }
+  require_model_acts({spec}, r.run.model);
   const auto gait = load_gait(r.gait_path);
   prepare_out_dir(r.out_dir);
   TableRunOptions run = r.run;

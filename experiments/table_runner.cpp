@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
+#include <map>
 
 #include "experiments/progress.hpp"
 #include "experiments/run_identity.hpp"
@@ -135,6 +137,19 @@ ojson repeat_json(const Evaluation& e, double start_phase_rad, const std::string
 
 }  // namespace
 
+std::vector<std::string> idle_model_settings(const std::vector<ExperimentSpec>& specs, const TrialSetup& model) {
+  std::vector<TrialSetup> rows;
+  for (const ExperimentSpec& s : specs)
+    for (size_t i = 0; i < s.rows.size(); ++i) rows.push_back(row_setup(s, i, model));
+  std::vector<std::string> idle;
+  for (const Setting& st : model.registry().settings()) {
+    if (!model.is_explicit(st.name)) continue;
+    if (std::none_of(rows.begin(), rows.end(), [&](const TrialSetup& r) { return r.in_effect(st.name); }))
+      idle.push_back(st.name);
+  }
+  return idle;
+}
+
 int repeats_for(const ExperimentSpec& spec, const TableRunOptions& o) {
   if (o.repeats > 0) return o.repeats;
   if (o.quick) return 1;
@@ -213,13 +228,68 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   const EvaluateFn fn = [&](const ParamRow&, std::size_t k) { return evaluate(jobs[k], model, gait); };
   const RunResult run = run_rows(rows, fn, ro);
   if (progress) progress->finish();
+  std::vector<Evaluation> results = run.results;
+  std::size_t evaluated = run.evaluated, resumed = run.resumed;
+  std::vector<std::string> warnings = run.warnings;
+
+  // 2b. Fragile rows (start phases disagree) again at the phases of a finer grid.
+  if (o.fragile_repeats > 0) {
+    std::vector<Job> extra;
+    std::vector<ParamRow> extra_rows;
+    std::map<std::pair<int, int>, std::pair<int, int>> seen;  // (spec, row) -> (walking, total)
+    for (size_t k = 0; k < jobs.size(); ++k) {
+      if (specs[jobs[k].spec].kind != SpecKind::trials) continue;
+      auto& c = seen[{jobs[k].spec, jobs[k].row}];
+      c.first += results[k].status == "walking" ? 1 : 0;
+      ++c.second;
+    }
+    for (const auto& [key, c] : seen) {
+      const int repeats = repeats_for(specs[key.first], o), F = o.fragile_repeats;
+      if (c.first == 0 || c.first == c.second || F <= repeats) continue;
+      TrialSetup base = row_setup(specs[key.first], key.second, o.model);
+      if (o.quick) base.set("duration_s", std::min(base.number("duration_s"), specs[key.first].quick_duration_s));
+      const double phase0 = base.number("start_phase_rad");
+      for (int j = 0; j < F; ++j) {
+        if ((j * repeats) % F == 0) continue;  // 2 pi j / F is one of the phases already run
+        Job x;
+        x.spec = key.first;
+        x.row = key.second;
+        x.repeat = repeats + j;
+        x.setup = base;
+        x.setup.set("start_phase_rad", phase0 + 2.0 * M_PI * j / F);
+        ParamRow pr;
+        pr.values = {{"spec", static_cast<double>(key.first)}, {"row", static_cast<double>(key.second)},
+                     {"start_phase_rad", x.setup.number("start_phase_rad")}};
+        extra.push_back(std::move(x));
+        extra_rows.push_back(std::move(pr));
+      }
+    }
+    if (!extra.empty()) {
+      std::vector<const TrialSetup*> extra_setups;
+      for (const Job& j : extra) extra_setups.push_back(&j.setup);
+      RunOptions eo = ro;
+      eo.checkpoint_path = o.checkpoint_path.empty() ? "" : o.checkpoint_path + ".fragile";
+      eo.identity = run_identity(*gait, extra_setups);
+      eo.progress = nullptr;
+      const EvaluateFn efn = [&](const ParamRow&, std::size_t k) { return evaluate(extra[k], model, gait); };
+      const RunResult more = run_rows(extra_rows, efn, eo);
+      for (size_t k = 0; k < extra.size(); ++k) {
+        jobs.push_back(std::move(extra[k]));
+        results.push_back(more.results[k]);
+      }
+      evaluated += more.evaluated;
+      resumed += more.resumed;
+      warnings.insert(warnings.end(), more.warnings.begin(), more.warnings.end());
+      if (!eo.checkpoint_path.empty()) std::remove(eo.checkpoint_path.c_str());  // complete: not needed again
+    }
+  }
 
   // 3. One table per spec: thesis row beside ours.
   TableRunOutput out;
   out.jobs = jobs.size();
-  out.evaluated = run.evaluated;
-  out.resumed = run.resumed;
-  out.warnings = run.warnings;
+  out.evaluated = evaluated;
+  out.resumed = resumed;
+  out.warnings = warnings;
   out.identity = ro.identity;
   out.wall_time_s = run.wall_time_s;
   std::vector<std::vector<std::vector<size_t>>> by_row(specs.size());
@@ -268,7 +338,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
       r["trial_duration_s"] = trial_duration;
       if (s.kind == SpecKind::best_frequency) {
         std::vector<const Evaluation*> evals;
-        for (size_t k : ks) evals.push_back(&run.results[k]);
+        for (size_t k : ks) evals.push_back(&results[k]);
         const auto [best, best_i] = best_frequency(grids[si], evals);
         ours_value = best_i >= 0 ? ojson(best) : ojson(nullptr);
         ojson sweep = ojson::array();
@@ -282,7 +352,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
         r["sweep"] = sweep;
         r["status"] = best_i >= 0 ? evals[best_i]->status : "none";
       } else if (s.kind == SpecKind::stand) {
-        const Evaluation& e = run.results[ks.at(0)];
+        const Evaluation& e = results[ks.at(0)];
         r["status"] = e.status;
         r["result"] = e.detail;
         if (e.detail.contains(s.measure)) ours_value = e.detail[s.measure];
@@ -292,14 +362,14 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
         int on = 0;
         ojson reps = ojson::array();
         for (size_t k : ks) {
-          const Evaluation& e = run.results[k];
+          const Evaluation& e = results[k];
           const bool walking = e.status == "walking";
           on += walking ? 1 : 0;
           reps.push_back(repeat_json(e, jobs[k].setup.number("start_phase_rad"), s.measure));
           const double v = s.measure == "walk_time_s" ? (walking ? trial_duration : e.score) : number_in(e.detail, s.measure);
           if (std::isfinite(v)) values.push_back(v);
         }
-        const Evaluation& e0 = run.results[ks.at(0)];
+        const Evaluation& e0 = results[ks.at(0)];
         r["status"] = on * 2 > static_cast<int>(ks.size()) ? "walking" : e0.status == "walking" ? "fell" : e0.status;
         r["walks_on_share"] = static_cast<double>(on) / static_cast<double>(ks.size());
         r["repeats"] = reps;

@@ -25,6 +25,9 @@ struct TableRunOptions {
   // is one sample of a chaotic process, so a table reports the median and the share that walk
   // on. 0: the spec's own "repeats", else 3 (1 with quick).
   int repeats = 0;
+  // Rows whose start phases disagree (some walk on, some fall) are run again at this many
+  // phases in all (2 pi j / fragile_repeats; those already run are not repeated). 0 = never.
+  int fragile_repeats = 0;
   // The model every row runs on (readings, scales, controller, physics); rows are applied on it.
   TrialSetup model;
 };
@@ -41,6 +44,10 @@ struct TableRunOutput {
 // Throws ConfigError for a row that cannot run, std::runtime_error for checkpoint problems.
 TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohmann::json& thesis_tables,
                           std::shared_ptr<const LearnedGait> gait, const TableRunOptions& options);
+
+// The model settings given explicitly that act in no row of these specs (e.g. a reading of a
+// reflex that every row leaves off): inputs that would do nothing.
+std::vector<std::string> idle_model_settings(const std::vector<ExperimentSpec>& specs, const TrialSetup& model);
 
 // The repeats a spec runs with under these options.
 int repeats_for(const ExperimentSpec& spec, const TableRunOptions& options);
