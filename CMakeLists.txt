@@ -24,14 +24,14 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
 
-# --- Build facts recorded in every result table's context block.
-execute_process(COMMAND git rev-parse --short=12 HEAD
-  WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE WALKER_GIT_COMMIT
-  OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT WALKER_GIT_COMMIT)
-  set(WALKER_GIT_COMMIT "unknown")
-endif()
-configure_file(core/build_info.hpp.in ${CMAKE_BINARY_DIR}/generated/core/build_info.hpp @ONLY)
+# --- Build facts recorded in every result table's context block, refreshed at every build.
+add_custom_target(walker_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DIN=${CMAKE_SOURCE_DIR}/core/build_info.hpp.in
+    -DOUT=${CMAKE_BINARY_DIR}/generated/core/build_info.hpp -DPROJECT_VERSION=${PROJECT_VERSION}
+    -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE} -DCMAKE_CXX_COMPILER_ID=${CMAKE_CXX_COMPILER_ID}
+    -DCMAKE_CXX_COMPILER_VERSION=${CMAKE_CXX_COMPILER_VERSION} -P ${CMAKE_SOURCE_DIR}/core/build_info.cmake
+  BYPRODUCTS ${CMAKE_BINARY_DIR}/generated/core/build_info.hpp
+  COMMENT "build facts")
 
 # The binary finds its data at run time (core/data_paths.hpp); only the tests are told where
 # the checkout and the reference folder are.
@@ -52,6 +52,7 @@ endfunction()
 # --- Libraries. Dependencies point one way: core <- sim <- search <- experiments.
 walker_sources(CORE_SOURCES core)
 add_library(walker_core STATIC ${CORE_SOURCES})
+add_dependencies(walker_core walker_build_info)
 target_include_directories(walker_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(walker_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
@@ -97,7 +98,15 @@ foreach(lib core sim search experiments)
       target_compile_definitions(${target} PRIVATE WALKER_BINARY="$<TARGET_FILE:walker>")
       add_dependencies(${target} walker)
     endif()
-    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600
+    # Labels: "smoke" for the tests that run the walker binary (command-level runs), "unit" for
+    # the rest: ctest -L unit runs in seconds.
+    file(READ ${src} test_text)
+    if(test_text MATCHES "walker_process.hpp")
+      set(test_label smoke)
+    else()
+      set(test_label unit)
+    endif()
+    gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS ${test_label}
       ENVIRONMENT "WALKER_DATA_DIR=${CMAKE_SOURCE_DIR}")
   endforeach()
 endforeach()

@@ -72,7 +72,8 @@ std::string tick_text(double v) {
 void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy, double w, double h) {
   int entries = 0;
   for (const PlotSeries& s : p.series) entries += s.label.empty() ? 0 : 1;
-  const int legend_rows = p.legend_below ? (entries + 2) / 3 : 0;
+  const int columns = std::max(1, p.legend_columns);
+  const int legend_rows = p.legend_below ? (entries + columns - 1) / columns : 0;
   const double left = 62, right = 14, top = (p.title.empty() ? 12 : 30) + (p.note.empty() ? 0 : 16);
   const double bottom = 46 + 16.0 * legend_rows;
   const double pw = w - left - right, ph = h - top - bottom;
@@ -92,6 +93,8 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
   } else if (xmax - xmin < 1e-12) {
     xmin -= 0.5, xmax += 0.5;
   }
+  if (std::isfinite(p.y_min)) ymin = std::min(ymin, p.y_min);
+  if (std::isfinite(p.y_max)) ymax = std::max(ymax, p.y_max);
   const double ypad = std::max(0.05 * (ymax - ymin), 1e-3);
   ymin -= ypad, ymax += ypad;
   int xdec = 0, ydec = 0;
@@ -163,7 +166,7 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
     int k = 0;
     for (const PlotSeries& s : p.series) {
       if (s.label.empty()) continue;
-      const double lx = left + (k % 3) * (pw / 3), ly = top + ph + 56 + 16.0 * (k / 3);
+      const double lx = left + (k % columns) * (pw / columns), ly = top + ph + 56 + 16.0 * (k / columns);
       if (s.line)
         o << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(lx + 22) << "\" y2=\"" << num(ly - 4)
           << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << num(s.width_px, 1) << "\""

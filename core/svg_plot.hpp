@@ -1,6 +1,7 @@
 #pragma once
 // A tiny dependency-free SVG line-plot writer (axes, "nice" ticks, legend, several
 // series, small multiples), and the gait figures of thesis Fig. 3-4.
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -27,6 +28,8 @@ struct PlotSpec {
   std::vector<PlotSeries> series;
   std::vector<double> vertical_lines_x;  // e.g. step-cycle boundaries (Fig. 3)
   bool log_x = false;         // logarithmic x axis (every x must be > 0; others are dropped)
+  double y_min = std::nan(""), y_max = std::nan("");  // fixed y range (NaN: from the data)
+  int legend_columns = 3;     // with legend_below
   bool legend_below = false;  // the legend under the axes, never over the data
   std::string note;           // a line of text under the title (e.g. "every trial fell")
 };

@@ -2,7 +2,9 @@
 
 #include <cmath>
 #include <limits>
+#include <algorithm>
 #include <map>
+#include <set>
 #include <sstream>
 
 #include "sim/trial_setup.hpp"
@@ -42,14 +44,22 @@ PlotSpec sweep_panel(const ojson& table) {
   p.title = table.value("title", "").empty() ? table.value("id", "") : table.value("title", "");
   p.y_label = measure == "walk_time_s" ? "walk time [s] (median over start phases)" : measure;
   p.legend_below = true;
-  // The x axis: the first swept number setting; the rest of the swept settings group the rows.
+  // The x axis: the first swept number setting. Another swept setting groups the rows into series
+  // when it takes several values at one x; one zipped to x (a value per x) does not.
+  std::vector<std::string> swept;
   std::string x_name;
-  std::vector<std::string> group_names;
   for (const auto& n : table.value("swept", ojson::array())) {
     const std::string name = n.get<std::string>();
     const Setting* s = trial_registry()->find(name);
     if (x_name.empty() && s && s->kind == SettingKind::number) x_name = name;
-    else group_names.push_back(name);
+    else swept.push_back(name);
+  }
+  std::vector<std::string> group_names;
+  for (const auto& name : swept) {
+    std::map<std::string, std::set<std::string>> at_x;
+    for (const auto& row : table["rows"])
+      at_x[x_name.empty() ? "" : row["values"].value(x_name, ojson()).dump()].insert(row["values"].value(name, ojson()).dump());
+    if (std::any_of(at_x.begin(), at_x.end(), [](const auto& kv) { return kv.second.size() > 1; })) group_names.push_back(name);
   }
   const Setting* xs = x_name.empty() ? nullptr : trial_registry()->find(x_name);
   p.x_label = xs ? x_name + " [" + xs->unit + "]" : "row";
@@ -72,6 +82,12 @@ PlotSpec sweep_panel(const ojson& table) {
     ++rows;
   }
   p.log_x = xs && xmin > 0 && (xs->log_scale || xmax / xmin > 100.0);
+  p.legend_columns = 2;
+  if (measure == "walk_time_s") {
+    double longest = 0;
+    for (const auto& row : table["rows"]) longest = std::max(longest, row.value("trial_duration_s", 0.0));
+    p.y_min = 0.0, p.y_max = longest;  // the whole trial: a walk that walks on sits at the top
+  }
   auto x_of = [&](const ojson& row) {
     return xs && row["values"].contains(x_name) ? row["values"][x_name].get<double>() : row["row"].get<double>();
   };
@@ -95,6 +111,8 @@ PlotSpec sweep_panel(const ojson& table) {
       if (std::isfinite(t)) thesis.x.push_back(x), thesis.y.push_back(t);
     }
     if (!thesis.x.empty()) thesis.label = group_labels[gi].empty() ? "thesis" : "thesis, " + group_labels[gi];
+    if (on.x.empty()) on.label.clear();  // no legend entry for what is not drawn
+    if (off.x.empty()) off.label.clear();
     p.series.push_back(line);
     p.series.push_back(on);
     p.series.push_back(off);
