@@ -81,6 +81,7 @@ struct RobotSim::Impl {
   std::vector<std::pair<dGeomID, GeomRole>> geoms;
   std::vector<Side> geom_side;  // meaningful for feet and soles
   std::vector<int> geom_group;
+  std::vector<int> geom_link;
 
   std::array<dJointID, kDofCount> hinge{};
   std::array<dJointFeedback, kDofCount> hinge_feedback{};
@@ -113,6 +114,7 @@ RobotSim::RobotSim(const Hoap2Model& model, const PhysicsSettings& physics,
     dRandSetSeed(0);
   }
   const size_t n_links = model.links.size();
+  if (n_links > 64) throw std::logic_error("ContactSummary::links_touching holds at most 64 links");
 
   // 1. Group links welded by non-simulated joints.
   s.group_of_link.assign(n_links, -1);
@@ -188,6 +190,7 @@ RobotSim::RobotSim(const Hoap2Model& model, const PhysicsSettings& physics,
         s.geoms.emplace_back(geom, link.role);
         s.geom_side.push_back(link.name[0] == 'l' ? Side::left : Side::right);
         s.geom_group.push_back(static_cast<int>(gi));
+        s.geom_link.push_back(li);
       };
       for (const auto& b : link.boxes) attach(dCreateBox(nullptr, b.size_m.x(), b.size_m.y(), b.size_m.z()), b.center_m);
       for (const auto& sp : link.spheres) attach(dCreateSphere(nullptr, sp.radius_m), sp.center_m);
@@ -307,6 +310,7 @@ void RobotSim::step() {
       if (role == GeomRole::sole) contacts_.sole_contacts += n;
       else if (role == GeomRole::foot) contacts_.foot_box_contacts += n;
       else contacts_.other_contacts += n;
+      contacts_.links_touching |= std::uint64_t{1} << s.geom_link[gi];
       const dBodyID body = dGeomGetBody(s.geoms[gi].first);
       for (int k = 0; k < n; ++k) {
         dContact c{};
@@ -440,6 +444,55 @@ double RobotSim::kinetic_energy_J() const {
 
 double RobotSim::potential_energy_J() const {
   return -total_mass_kg_ * gravity_.dot(com_position_m());
+}
+
+// --- Read-only views for recordings and viewers.
+
+std::vector<RobotSim::Shape> RobotSim::shapes() const {
+  const Impl& s = *impl_;
+  std::vector<Shape> out;
+  for (size_t gi = 0; gi < s.geoms.size(); ++gi) {
+    const dGeomID g = s.geoms[gi].first;
+    Shape sh;
+    sh.body = s.geom_group[gi];
+    sh.link = s.geom_link[gi];
+    sh.role = s.geoms[gi].second;
+    sh.sphere = dGeomGetClass(g) == dSphereClass;
+    if (sh.sphere) {
+      sh.size_m = Vector3d::Constant(dGeomSphereGetRadius(g));
+    } else {
+      dVector3 l;
+      dGeomBoxGetLengths(g, l);
+      sh.size_m = to_eigen(l);
+    }
+    sh.offset_m = to_eigen(dGeomGetOffsetPosition(g));
+    dQuaternion q;
+    dGeomGetOffsetQuaternion(g, q);
+    sh.rotation = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    out.push_back(sh);
+  }
+  return out;
+}
+
+int RobotSim::body_root_link(int body) const { return impl_->groups.at(body).root_link; }
+std::vector<int> RobotSim::body_links(int body) const { return impl_->groups.at(body).links; }
+double RobotSim::body_mass_kg(int body) const { return impl_->groups.at(body).mass_kg; }
+int RobotSim::body_of_link(int link) const { return impl_->group_of_link.at(link); }
+
+Vector3d RobotSim::body_position_m(int body) const { return to_eigen(dBodyGetPosition(impl_->groups.at(body).body)); }
+
+Eigen::Quaterniond RobotSim::body_orientation(int body) const {
+  const dReal* q = dBodyGetQuaternion(impl_->groups.at(body).body);
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
+
+Isometry3d RobotSim::link_in_body(int link) const {
+  // As built: the body frame is its root link's axes at the group's centre of mass.
+  const BodyGroup& g = impl_->groups.at(impl_->group_of_link.at(link));
+  const std::vector<Isometry3d> zero = link_frames(model_, DofArray{});
+  Isometry3d in_root = zero[g.root_link].inverse() * zero[link];
+  in_root.pretranslate(-g.com_in_root);
+  return in_root;
 }
 
 }  // namespace walker

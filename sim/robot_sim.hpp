@@ -5,6 +5,7 @@
 // body, which is exact for a joint that does not move.
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -25,6 +26,7 @@ struct ContactSummary {
   int sole_contacts = 0;
   int foot_box_contacts = 0;
   int other_contacts = 0;            // torso, legs, arms, head: the robot has fallen
+  std::uint64_t links_touching = 0;  // bit i: model link i touched the ground (any role)
 };
 
 class RobotSim {
@@ -61,6 +63,27 @@ class RobotSim {
   double kinetic_energy_J() const;
   double potential_energy_J() const;          // -m g . x, zero at the ground origin
   int body_count() const;
+
+  // --- Read-only views for recordings and viewers (they change nothing in the world).
+  // A collision shape as attached to its body (a group of welded links, body_count()).
+  struct Shape {
+    int body = 0;
+    int link = 0;                       // the model link it belongs to
+    GeomRole role = GeomRole::body;
+    bool sphere = false;                // else a box
+    Eigen::Vector3d size_m;             // box: full edges; sphere: (radius, radius, radius)
+    Eigen::Vector3d offset_m;           // centre, body frame
+    Eigen::Quaterniond rotation;        // shape axes in the body frame
+  };
+  std::vector<Shape> shapes() const;
+  int body_root_link(int body) const;   // its axes are the body's; its name names the body
+  std::vector<int> body_links(int body) const;
+  double body_mass_kg(int body) const;
+  int body_of_link(int link) const;
+  Eigen::Vector3d body_position_m(int body) const;     // the body's centre of mass, world
+  Eigen::Quaterniond body_orientation(int body) const;
+  Eigen::Isometry3d link_in_body(int link) const;      // constant: the links are welded
+  const Eigen::Vector3d& gravity_mps2() const { return gravity_; }
 
  private:
   struct Impl;

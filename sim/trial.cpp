@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include "core/reflex_set.hpp"
 #include "core/support_phase.hpp"
@@ -73,6 +74,8 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
   std::vector<double> path_x, path_y;
   const long n_control = std::lround(c.duration_s / control_dt);
   const long record_every = std::max(1L, std::lround(o.record_dt_s / control_dt));
+  std::optional<TrialRecorder> recorder;
+  if (r.recording) recorder.emplace(*r.recording, model, robot, record_every * control_dt);
   DofArray theta{};
 
   for (long k = 0; k < n_control && r.status == TrialStatus::walking; ++k) {
@@ -97,18 +100,7 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
     const Eigen::Vector3d p = robot.torso_position_m();
     path_x.push_back(p.x());
     path_y.push_back(p.y());
-    if (r.recording && k % record_every == 0) {
-      TrialRecording& rec = *r.recording;
-      rec.t_s.push_back(frame.t_s);
-      rec.alpha_rad.push_back(alpha);
-      rec.theta_rad.push_back(robot.targets());
-      rec.angle_rad.push_back(frame.joint_angle_rad);
-      rec.sole_force_N.push_back(frame.sole_force_N);
-      rec.lateral_cop_N.push_back({lateral_cop_N(frame, Side::left), lateral_cop_N(frame, Side::right)});
-      rec.torso_position_m.push_back({p.x(), p.y(), p.z()});
-      rec.tilt_rad.push_back({frame.tilt_roll_rad, frame.tilt_pitch_rad});
-      rec.stance.push_back(static_cast<int>(sup.stance));
-    }
+    if (recorder) recorder->control_step(robot, frame, sup, alpha, out.beta_rad, k % record_every == 0);
 
     for (long i = 0; i < steps_per_control; ++i) {
       robot.step();
@@ -135,6 +127,9 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
     }
   }
 
+  if (recorder)
+    recorder->finish(robot, robot.time_s() - t_start, r.status == TrialStatus::fell, r.status == TrialStatus::diverged,
+                     r.fall_cause);
   r.walk_time_s = std::min(c.duration_s, robot.time_s() - t_start);
   if (r.status == TrialStatus::diverged) {
     const double nan = std::numeric_limits<double>::quiet_NaN();

@@ -14,6 +14,7 @@
 #include "sim/fall_detector.hpp"
 #include "sim/hoap2_model.hpp"
 #include "sim/physics_settings.hpp"
+#include "sim/trial_recording.hpp"
 
 namespace walker {
 
@@ -40,19 +41,6 @@ struct TrialOptions {
 
 enum class TrialStatus { walking, fell, diverged };
 const char* to_string(TrialStatus s);
-
-// Time series for figures (thesis Fig. 13-35). One sample per record_dt_s.
-struct TrialRecording {
-  std::vector<double> t_s;
-  std::vector<DofArray> alpha_rad;    // CPG output
-  std::vector<DofArray> theta_rad;    // desired = alpha + beta
-  std::vector<DofArray> angle_rad;    // real (measured)
-  std::vector<std::array<double, 8>> sole_force_N;
-  std::vector<std::array<double, 2>> lateral_cop_N;  // left, right foot (eq. 15's c)
-  std::vector<std::array<double, 3>> torso_position_m;
-  std::vector<std::array<double, 2>> tilt_rad;       // roll, pitch
-  std::vector<int> stance;                           // core/support_phase.hpp Stance
-};
 
 struct TrialResult {
   TrialStatus status = TrialStatus::walking;
