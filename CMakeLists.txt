@@ -66,8 +66,26 @@ add_library(walker_search STATIC ${SEARCH_SOURCES})
 target_link_libraries(walker_search PUBLIC walker_sim NLopt::nlopt OpenMP::OpenMP_CXX)
 
 walker_sources(EXPERIMENTS_SOURCES experiments)
-add_library(walker_experiments STATIC ${EXPERIMENTS_SOURCES})
+# The replay viewer's page, style and script, embedded into the binary.
+set(VIEWER_ASSETS ${CMAKE_SOURCE_DIR}/experiments/viewer/viewer.html ${CMAKE_SOURCE_DIR}/experiments/viewer/viewer.css
+                  ${CMAKE_SOURCE_DIR}/experiments/viewer/viewer.js)
+add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp
+  COMMAND ${CMAKE_COMMAND} -DSRC_DIR=${CMAKE_SOURCE_DIR}/experiments/viewer
+          -DOUT=${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp -P ${CMAKE_SOURCE_DIR}/experiments/viewer/embed.cmake
+  DEPENDS ${VIEWER_ASSETS} ${CMAKE_SOURCE_DIR}/experiments/viewer/embed.cmake
+  COMMENT "Embedding the replay viewer")
+add_library(walker_experiments STATIC ${EXPERIMENTS_SOURCES} ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp)
 target_link_libraries(walker_experiments PUBLIC walker_search)
+# three.js, inlined into every replay page at run time (walker view --three_js overrides it).
+find_file(WALKER_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+          DOC "three.js classic build (Debian libjs-three)")
+if(NOT WALKER_THREE_JS)
+  message(WARNING "libjs-three not found: walker view and --view need --three_js PATH (apt-get install libjs-three)")
+  set(WALKER_THREE_JS_DEFAULT /usr/share/javascript/three/three.min.js)
+else()
+  set(WALKER_THREE_JS_DEFAULT ${WALKER_THREE_JS})
+endif()
+target_compile_definitions(walker_experiments PRIVATE WALKER_THREE_JS="${WALKER_THREE_JS_DEFAULT}")
 
 add_executable(walker experiments/main.cpp)
 target_link_libraries(walker PRIVATE walker_experiments)
@@ -94,3 +112,14 @@ foreach(lib core sim search experiments)
     gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endforeach()
 endforeach()
+
+# --- The replay viewer in a real browser (headless chromium): skipped without chromium.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME viewer_browser
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/viewer/browser_test.py
+                   --walker $<TARGET_FILE:walker> --work ${CMAKE_BINARY_DIR}/viewer_browser_test)
+  set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300)
+else()
+  add_test(NAME viewer_browser COMMAND sh -c "echo 'viewer_browser: python3 not found (apt-get install python3)'; exit 1")
+endif()

@@ -8,6 +8,7 @@
 #include "experiments/common_options.hpp"
 #include "experiments/trial_options.hpp"
 #include "experiments/trial_setup.hpp"
+#include "experiments/viewer_page.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
 
@@ -17,7 +18,10 @@ int cmd_run(const Args& argv) {
   std::vector<OptionSpec> specs = {
       OptionSpec::text("config", "", "JSON file with condition/reflexes/variants/gains (CLI options override it)"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
-      OptionSpec::text("record", "", "write the time series to this CSV file"),
+      OptionSpec::text("record", "", "write the time series: FILE.json the recording (experiments/RECORDING.md), else CSV"),
+      OptionSpec::number({"record_hz", "Hz", 50, 0.1, 1000, "recording rate (rounded to whole control steps)"}),
+      OptionSpec::text("view", "", "write the replay page of this trial (as walker view) to this HTML file"),
+      OptionSpec::text("three_js", default_three_js_path(), "three.js inlined by --view (Debian libjs-three)"),
       OptionSpec::flag("json", "print the TrialResult as JSON"),
       OptionSpec::number({"control_dt_s", "s", TrialOptions{}.control_dt_s, 1e-4, 0.1, "controller step"})};
   for (const auto& p : condition_param_specs()) specs.push_back(OptionSpec::number(p));
@@ -55,10 +59,27 @@ int cmd_run(const Args& argv) {
   TrialOptions options = default_trial_options();
   if (args.has("dt_s") || args.has("stepper")) options.physics = read_physics(args);
   options.control_dt_s = args.number("control_dt_s");
-  options.record = !args.text("record").empty();
+  const std::string record = args.text("record"), view = args.text("view");
+  options.record = !record.empty() || !view.empty();
+  options.record_dt_s = 1.0 / args.number("record_hz");
+  if (options.record_dt_s < options.control_dt_s * (1 - 1e-9))
+    throw UsageError("--record_hz: at most the control rate, " + std::to_string(1.0 / options.control_dt_s) + " Hz");
+  const bool record_json = record.size() > 5 && record.compare(record.size() - 5, 5, ".json") == 0;
+  const std::string three_js = view.empty() ? "" : load_three_js(args.text("three_js"));  // fail before the trial
   const auto gait = load_gait(args.text("gait"));
   const TrialResult r = run_trial(hoap2_model(), gait, setup.condition, setup.gains, options);
-  if (r.recording) write_text_atomic(args.text("record"), recording_csv(*r.recording));
+  if (r.recording) {
+    std::string title = "walker run";
+    for (const auto& a : argv) title += " " + a;
+    nlohmann::ordered_json s = nlohmann::ordered_json::parse(to_json(setup).dump());
+    s["control_dt_s"] = options.control_dt_s;
+    if (!record.empty() && !record_json) write_text_atomic(record, recording_csv(*r.recording));
+    if (record_json || !view.empty()) {
+      const std::string doc = recording_document(*r.recording, r, s, to_json(options.physics), title).dump();
+      if (record_json) write_text_atomic(record, doc + "\n");
+      if (!view.empty()) write_text_atomic(view, viewer_page_html(doc, three_js));
+    }
+  }
   if (args.flag("json")) {
     nlohmann::ordered_json j;
     j["setup"] = to_json(setup);

@@ -6,6 +6,7 @@ const std::vector<Command>& commands() {
   static const std::vector<Command> list = {
       {"reproduce", "run the thesis tables and write results/ side by side with the thesis", cmd_reproduce},
       {"run", "one closed-loop trial (CPG + reflexes) under one condition", cmd_run},
+      {"view", "a trial recording as one self-contained HTML replay page", cmd_view},
       {"learn", "learn the CPG from the walk file and write the gait file", cmd_learn},
       {"stand", "stand still and report mass and the eight sole sensors", cmd_stand},
       {"replay", "replay the real walk open loop on the model", cmd_replay},

@@ -22,6 +22,7 @@ int cmd_replay(const Args& args);
 int cmd_physics_study(const Args& args);
 int cmd_learn(const Args& args);
 int cmd_run(const Args& args);
+int cmd_view(const Args& args);
 int cmd_reproduce(const Args& args);
 int cmd_bench(const Args& args);
 int cmd_optimize(const Args& args);

@@ -1,0 +1,16 @@
+# Writes OUT, a C++ file defining the viewer's assets as string constants, from the files in
+# SRC_DIR (run by the build whenever one of them changes).
+set(body "// Generated from experiments/viewer/ by embed.cmake: do not edit.\n#include \"experiments/viewer_page.hpp\"\n\nnamespace walker {\n")
+foreach(pair "kViewerHtml;viewer.html" "kViewerCss;viewer.css" "kViewerJs;viewer.js")
+  list(GET pair 0 name)
+  list(GET pair 1 file)
+  file(READ "${SRC_DIR}/${file}" text)
+  string(FIND "${text}" ")walker_asset\"" clash)
+  if(NOT clash EQUAL -1)
+    message(FATAL_ERROR "${file} contains the raw-string delimiter )walker_asset\"")
+  endif()
+  string(APPEND body "const char* const ${name} = R\"walker_asset(${text})walker_asset\";\n")
+endforeach()
+string(APPEND body "}  // namespace walker\n")
+file(WRITE "${OUT}.tmp" "${body}")
+file(RENAME "${OUT}.tmp" "${OUT}")
