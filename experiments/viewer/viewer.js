@@ -701,7 +701,7 @@
   let last = performance.now();
   function loop(now) {
     if (state.playing) {
-      const t = state.t + (now - last) / 1000 * state.speed;
+      const t = state.t + Math.max(0, now - last) / 1000 * state.speed;
       state.t = Math.min(t1, t);
       if (state.t >= t1) state.playing = false;
       state.dirty = true;

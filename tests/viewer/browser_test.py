@@ -297,10 +297,13 @@ def page_checks(browser, page, rec, fails, work, screenshot_path):
                 (t1, t2, 100.0 * changed / total))
     # It plays.
     browser.evaluate("viewer.seek(%r); viewer.setSpeed(1); viewer.play()" % times[0])
-    time.sleep(0.8)
-    played = browser.evaluate("viewer.time()") - times[0]
+    start, played = time.time(), 0.0
+    while played < 0.3 and time.time() - start < 15:  # a loaded machine may draw few frames
+        time.sleep(0.1)
+        played = browser.evaluate("viewer.time()") - times[0]
+    waited = time.time() - start
     browser.evaluate("viewer.pause()")
-    fails.check(played > 0.1, "play() moves the time on (%.2f s in 0.8 s)" % played)
+    fails.check(played >= 0.3, "play() moves the time on (%.2f s of trial in %.2f s)" % (played, waited))
     if screenshot_path:
         browser.evaluate("viewer.seek(%r); viewer.render()" % times[min(n - 1, int(0.9 * n))])
         browser.screenshot(screenshot_path)
