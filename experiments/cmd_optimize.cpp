@@ -11,6 +11,7 @@
 #include "experiments/gain_objective.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/trial_options.hpp"
+#include "experiments/viewer_page.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 
@@ -120,6 +121,8 @@ int cmd_optimize(const Args& argv) {
       OptionSpec::text("config", "", "JSON settings (keys as these options; see the summary); options override it"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
       OptionSpec::text("out", "optimize.json", "output JSON file"),
+      OptionSpec::text("replay", "OUT_replay.html", "replay page of the winner's final trial (first condition); none: no page"),
+      OptionSpec::text("three_js", default_three_js_path(), "three.js inlined into the replay page (Debian libjs-three)"),
       OptionSpec::text("speeds", "", "condition set: speed multipliers, e.g. 1.2,1.25"),
       OptionSpec::text("slope_deg", "", "condition set: slopes [deg]"),
       OptionSpec::text("gravity_mps2", "", "condition set: gravities [m/s^2]"),
@@ -265,6 +268,22 @@ int cmd_optimize(const Args& argv) {
     spec.optimizer.initial_points = {spec.space.make_row(v)};
   }
 
+  std::string replay = args.text("replay");
+  if (!args.has("replay")) {
+    const std::string o = args.text("out");
+    replay = (o.size() > 5 && o.compare(o.size() - 5, 5, ".json") == 0 ? o.substr(0, o.size() - 5) : o) + "_replay.html";
+  }
+  if (replay == "none") replay.clear();
+  if (!replay.empty()) {
+    try {
+      load_three_js(args.text("three_js"));  // before the search, not after it
+    } catch (const UsageError& e) {
+      if (args.has("replay") || args.has("three_js")) throw;
+      std::cerr << "walker optimize: no replay page: " << e.what() << "\n";
+      replay.clear();
+    }
+  }
+
   TrialContext ctx;
   ctx.gait = load_gait(args.text("gait"));
   ctx.options = default_trial_options();
@@ -302,6 +321,15 @@ int cmd_optimize(const Args& argv) {
   table["command"] = command;
   const nlohmann::ordered_json body = to_json(o, spec, !args.flag("no_history"));  // named: items() must not outlive it
   for (const auto& [k, v] : body.items()) table[k] = v;
+  if (!replay.empty() && !o.per_condition.empty()) {
+    const ConditionOutcome& c = o.per_condition.front();
+    const TrialResult r = write_trial_replay(replay, command + ": the winner, first condition", c.final_setup, ctx.gait,
+                                             ctx.options, 50.0, args.text("three_js"));
+    table["replay"] = {{"file", replay}, {"condition", c.condition.to_json()}, {"status", to_string(r.status)},
+                       {"walk_time_s", r.walk_time_s}};
+    if (r.walk_time_s != c.final_trial.walk_time_s || r.status != c.final_trial.status)
+      std::cerr << "walker optimize: warning: the replay differs from the winner's final trial\n";
+  }
   write_result_table(args.text("out"), table);
 
   std::cout << "best " << o.best.to_json().dump() << ": search score " << o.best_search_score << ", final score "
@@ -309,7 +337,7 @@ int cmd_optimize(const Args& argv) {
   for (const ConditionOutcome& c : o.per_condition) std::cout << " " << c.final_trial.walk_time_s;
   std::cout << " s; re-evaluation: " << o.phase_walks << "/" << o.phase_trial_count << " walk on; "
             << o.optimization.evaluations << " evaluations (" << o.trials_run << " trials) in " << o.wall_time_s
-            << " s on " << threads << " threads; wrote " << args.text("out") << "\n";
+            << " s on " << threads << " threads; wrote " << args.text("out") << (replay.empty() ? "" : " and " + replay) << "\n";
   return 0;
 }
 

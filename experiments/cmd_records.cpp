@@ -26,7 +26,9 @@
 #include "experiments/common_options.hpp"
 #include "experiments/gain_objective.hpp"
 #include "experiments/progress.hpp"
+#include "experiments/replays.hpp"
 #include "experiments/trial_options.hpp"
+#include "experiments/viewer_page.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
@@ -288,7 +290,9 @@ int cmd_records(const Args& argv) {
       OptionSpec::number({"min_progress_mps", "m/s", d.min_progress_mps, 0, 1, "least forward distance per second of a passing walk"}),
       OptionSpec::text("check_phases_rad", "0.5,1.5,2.5,3.5,4.5", "start phases of the re-evaluation [rad]"),
       OptionSpec::flag("quick", "smoke version: budget 6, 2 levels per ladder, 3 s / 4 s trials, 2 check phases, no progress minimum"),
-      OptionSpec::flag("quiet", "no progress on stderr")};
+      OptionSpec::flag("quiet", "no progress on stderr"),
+      OptionSpec::text("replays", "all", "replay pages of each record's final trial in <out>/replays/: all or none"),
+      OptionSpec::text("three_js", default_three_js_path(), "three.js inlined into the replay pages (Debian libjs-three)")};
   specs = concat(specs, physics_options());
   const CliArgs args(argv, specs);
   if (print_help_if_asked(
@@ -349,6 +353,18 @@ int cmd_records(const Args& argv) {
       chosen.push_back(*it);
     }
     defs = chosen;
+  }
+
+  if (args.text("replays") != "all" && args.text("replays") != "none") throw UsageError("--replays: all or none");
+  bool replays = args.text("replays") == "all";
+  if (replays) {
+    try {
+      load_three_js(args.text("three_js"));  // before the ladders, not after them
+    } catch (const UsageError& e) {
+      if (args.has("replays") || args.has("three_js")) throw;
+      std::cerr << "walker records: no replay pages: " << e.what() << "\n";
+      replays = false;
+    }
   }
 
   TrialContext ctx;
@@ -418,9 +434,23 @@ int cmd_records(const Args& argv) {
     recs.push_back(record_json(defs[i], runs[i]));
     for (const Level& L : runs[i].levels) evaluations += L.outcome.optimization.evaluations, trials += L.outcome.trials_run;
   }
+  const std::string out = args.text("out");
+  if (replays) {
+    // The record's final trial, replayed (the kernel is deterministic: the same trial).
+    for (std::size_t i = 0; i < defs.size(); ++i) {
+      const Level* best = nullptr;
+      for (const Level& L : runs[i].levels)
+        if (L.passes) best = &L;
+      if (!best || !recs[i]["record"].is_object()) continue;
+      const ConditionOutcome& c = best->outcome.per_condition.front();
+      const std::string file = "replays/records_" + defs[i].id + ".html";
+      write_trial_replay(out + "/" + file, "walker records: " + defs[i].title + " (" + command + ")", c.final_setup, ctx.gait,
+                         ctx.options, kReplayHz, args.text("three_js"));
+      recs[i]["record"]["replay"] = file;
+    }
+  }
   table["records"] = recs;
   table["timing"] = {{"wall_time_s", wall}, {"evaluations", evaluations}, {"trials", trials}, {"threads", threads}};
-  const std::string out = args.text("out");
   std::filesystem::create_directories(out);
   write_result_table(out + "/records.json", table);
 

@@ -8,10 +8,12 @@
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
 #include "experiments/records_report.hpp"
+#include "experiments/replays.hpp"
 #include "experiments/report.hpp"
 #include "experiments/table_runner.hpp"
 #include "experiments/trajectory_figures.hpp"
 #include "experiments/trial_options.hpp"
+#include "experiments/viewer_page.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 
@@ -44,6 +46,8 @@ int cmd_reproduce(const Args& argv) {
       OptionSpec::flag("resume", "continue an interrupted run from <out>/reproduce.checkpoint.jsonl"),
       OptionSpec::flag("keep_checkpoint", "keep the checkpoint after a complete run"),
       OptionSpec::flag("no_figures", "skip the SVG figures"),
+      OptionSpec::text("replays", "sections", "replay pages of the thesis's best rows (experiments/replays.hpp): sections, all, none"),
+      OptionSpec::text("three_js", default_three_js_path(), "three.js inlined into the replay pages (Debian libjs-three)"),
       OptionSpec::flag("list", "only list the tables and whether each has a spec")},
       physics_options());
   const CliArgs args(argv, specs);
@@ -87,6 +91,35 @@ int cmd_reproduce(const Args& argv) {
     chosen.push_back(read_experiment_spec(path));
     if (chosen.back().id != id) throw ConfigError(path, "id", "expected '" + id + "'");
   }
+  ReplayTables replay_which = ReplayTables::sections;
+  try {
+    replay_which = parse_replay_tables(args.text("replays"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--replays: ") + e.what());
+  }
+  auto section_of = [&](const std::string& id) {
+    for (const auto& t : tables)
+      if (t.at("id") == id) return t.value("section", "");
+    return std::string();
+  };
+  auto runs_trials = [&](const std::string& id) {
+    try {
+      const std::string path = args.text("specs") + "/" + id + ".json";
+      return std::filesystem::exists(path) && read_experiment_spec(path).kind != SpecKind::stand;
+    } catch (const ConfigError&) {
+      return false;  // a broken spec of a table not run here is not this run's business
+    }
+  };
+  std::set<std::string> replay_ids = replay_table_ids(replay_which, order, section_of, runs_trials);
+  if (!replay_ids.empty()) {
+    try {
+      load_three_js(args.text("three_js"));
+    } catch (const UsageError& e) {
+      if (args.has("three_js")) throw;
+      std::cerr << "walker reproduce: no replay pages: " << e.what() << "\n";
+      replay_ids.clear();
+    }
+  }
   const auto gait = load_gait(args.text("gait"));
   const std::string out = args.text("out");
   std::filesystem::create_directories(out);
@@ -105,6 +138,8 @@ int cmd_reproduce(const Args& argv) {
   for (size_t i = 0; i < chosen.size(); ++i) {
     auto table = new_result_table(make_run_context(chosen[i].source, to_json(o.trial.physics), 0, threads));
     for (const auto& [k, v] : run.tables[i].items()) table[k] = v;
+    if (replay_ids.count(chosen[i].id))
+      table["replays"] = write_table_replays(chosen[i], run.tables[i], gait, o.trial, o.quick, out, args.text("three_js"));
     write_result_table(out + "/" + chosen[i].id + ".json", table);
   }
 

@@ -332,6 +332,7 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     co.condition = spec.conditions[k];
     co.check_condition = without_phase(spec.conditions[k]);
     co.resolved = setups[out.winner * K + k].condition;
+    co.final_setup = setups[out.winner * K + k];
     co.final_trial = w.final_trials[k];
     co.final_score = gain_score(co.final_trial, co.resolved, spec.score);
     out.final_walks = out.final_walks && co.final_trial.status == TrialStatus::walking;

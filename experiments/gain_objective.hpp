@@ -135,6 +135,7 @@ struct ConditionOutcome {
   // the group's first condition holds them, the others none.
   Condition resolved;                  // the condition the final trial ran (final duration)
   TrialResult final_trial;
+  TrialSetup final_setup;              // what final_trial ran (for its replay)
   double final_score = 0.0;
   std::vector<TrialResult> phase_trials;  // one per check phase
   std::vector<double> phase_scores;

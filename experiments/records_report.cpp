@@ -92,6 +92,7 @@ void records_part(std::ostringstream& o, const ojson& doc) {
       reeval = std::to_string(re.value("walks", 0)) + "/" + std::to_string(re.value("trials", 0)) + " walk on; " + times + " s";
       const ojson& ft = rec.value("final_trial", ojson::object());
       setting += "; final trial " + fmt(num(ft, "walk_time_s")) + " s, " + fmt(num(ft, "distance_m")) + " m";
+      if (!str(rec, "replay").empty()) setting += " ([replay](" + str(rec, "replay") + "))";
     }
     std::string levels;
     const std::string level_key = r.value("id", "") == "highest_speed"    ? "speed"

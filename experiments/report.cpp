@@ -319,6 +319,9 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
        "Spearman's rank correlation of the compared values (∞ ranked as the trial length).\n"
        "- **Best frequency** (reduced gravity): among the speeds of the grid that walk the whole trial, the one with the "
        "smallest torso tilt (roll² + pitch² RMS); if none walks, the longest walk.\n"
+       "- **Replays** (`replays/*.html`, one self-contained page each, `walker view`): the thesis's best row of the first "
+       "table of each section (walk times: the longest; other measures: the smallest), as the table ran it at its first "
+       "start phase, recorded at 25 Hz.\n"
        "- The thesis ran Webots with its own (unpublished) controller code; this workbench rebuilds the robot in ODE. "
        "Disagreement is a finding, not an error to be tuned away.\n\n";
   o << "## Summary\n\n| table | section | rows | walks-on agreement | rank correlation |\n|---|---|---|---|---|\n";
@@ -364,6 +367,10 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
     const ojson& a = tbl["agreement"];
     o << "\nAgreement: walks-on " << (a.contains("walks_on_agreement_share") ? fmt(a["walks_on_agreement_share"].get<double>()) : "–")
       << ", rank correlation " << cell(a.value("rank_correlation", ojson(nullptr))) << ".\n";
+    for (const auto& r : tbl.value("replays", ojson::array()))
+      o << "\nReplay: [row " << r["row"] << ", " << r.value("why", "") << "](" << r.value("file", "") << ") ("
+        << (r.value("status", "") == "walking" ? "walks all its " : r.value("status", "") + " after ")
+        << cell(r.value("walk_time_s", ojson(nullptr))) << " s; a page that opens offline in a browser).\n";
   }
   return o.str();
 }

@@ -1,0 +1,98 @@
+#include "experiments/replays.hpp"
+
+#include <filesystem>
+#include <iostream>
+#include <limits>
+
+#include "experiments/table_runner.hpp"
+#include "experiments/viewer_page.hpp"
+#include "search/trial_json.hpp"
+
+namespace walker {
+
+ReplayTables parse_replay_tables(const std::string& text) {
+  if (text == "none") return ReplayTables::none;
+  if (text == "sections") return ReplayTables::sections;
+  if (text == "all") return ReplayTables::all;
+  throw std::invalid_argument("'" + text + "' is not one of none, sections, all");
+}
+
+std::set<std::string> replay_table_ids(ReplayTables which, const std::vector<std::string>& order,
+                                       const std::function<std::string(const std::string&)>& section_of,
+                                       const std::function<bool(const std::string&)>& runs_trials) {
+  std::set<std::string> ids, sections;
+  if (which == ReplayTables::none) return ids;
+  for (const std::string& id : order) {
+    if (!runs_trials(id)) continue;
+    if (which == ReplayTables::all || sections.insert(section_of(id)).second) ids.insert(id);
+  }
+  return ids;
+}
+
+std::size_t thesis_best_row(const ExperimentSpec& spec, const nlohmann::ordered_json& table) {
+  if (spec.kind == SpecKind::best_frequency) return 0;  // the thesis's values are frequencies, not a quality
+  const bool longest = spec.measure == "walk_time_s";
+  const double inf = std::numeric_limits<double>::infinity();
+  std::size_t best = 0;
+  double best_key = -inf;
+  const auto& rows = table.at("rows");
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const auto& v = rows[i]["compare"]["thesis"];
+    double x;
+    if (v.is_number()) x = v.get<double>();
+    else if (v.is_string() && v.get<std::string>() == "inf") x = inf;
+    else continue;
+    const double key = longest ? x : -x;
+    if (key > best_key) best_key = key, best = i;
+  }
+  return best;
+}
+
+nlohmann::ordered_json write_table_replays(const ExperimentSpec& spec, const nlohmann::ordered_json& table,
+                                           std::shared_ptr<const LearnedGait> gait, const TrialOptions& options,
+                                           bool quick, const std::string& out_dir, const std::string& three_js_path) {
+  namespace fs = std::filesystem;
+  nlohmann::ordered_json entries = nlohmann::ordered_json::array();
+  const fs::path dir = fs::path(out_dir) / "replays";
+  if (fs::exists(dir))
+    for (const auto& f : fs::directory_iterator(dir))
+      if (f.path().filename().string().rfind(spec.id + "_row", 0) == 0 && f.path().extension() == ".html") fs::remove(f.path());
+  if (spec.kind == SpecKind::stand || table.at("rows").empty()) return entries;
+  const std::size_t row = thesis_best_row(spec, table);
+  const nlohmann::ordered_json& trow = table["rows"][row];
+  // The trial as run_tables ran it (table_runner.cpp): the row's setup, the quick length, the
+  // thesis's law, the first start phase; best_frequency at the speed we found best.
+  TrialSetup setup = spec.rows[row].setup;
+  if (quick) setup.condition.duration_s = std::min(setup.condition.duration_s, spec.quick_duration_s);
+  if (spec.kind == SpecKind::scaling_law) apply_thesis_scaling_law(setup, setup.condition.speed);
+  if (spec.kind == SpecKind::best_frequency) {
+    const auto& ours = trow["compare"]["ours"];
+    if (!ours.is_number()) return entries;
+    setup.condition.speed = ours.get<double>();
+  }
+  const std::string name = spec.id + "_row" + std::to_string(row) + ".html";
+  std::string params;
+  for (const auto& [k, v] : trow["params"].items()) params += (params.empty() ? "" : ", ") + k + " = " + v.dump();
+  const std::string why = spec.kind == SpecKind::best_frequency ? "the first row, at our best speed" : "the thesis's best row";
+  const std::string title = spec.id + " row " + std::to_string(row) + (params.empty() ? "" : " (" + params + ")") + ": " + why;
+  const TrialResult r = write_trial_replay((dir / name).string(), title, setup, gait, options, kReplayHz, three_js_path);
+  nlohmann::ordered_json e;
+  e["row"] = row;
+  e["why"] = why;
+  e["file"] = "replays/" + name;
+  e["status"] = to_string(r.status);
+  e["walk_time_s"] = to_json(r)["walk_time_s"];
+  // The replay must be the trial the table counted (same setup, deterministic kernel).
+  if (trow.contains("repeats") && !trow["repeats"].empty()) {
+    const auto& first = trow["repeats"][0];
+    const bool same = first["status"] == e["status"] &&
+                      (first["walk_time_s"] == e["walk_time_s"] || (first["walk_time_s"] == "inf" && r.status == TrialStatus::walking));
+    if (!same)
+      std::cerr << "walker reproduce: warning: the replay of " << spec.id << " row " << row
+                << " differs from the table's trial (" << first.dump() << " vs " << e["status"] << ")\n";
+  }
+  entries.push_back(e);
+  return entries;
+}
+
+}  // namespace walker
