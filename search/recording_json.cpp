@@ -77,7 +77,9 @@ const char* role_name(GeomRole r) {
 
 ojson geometry_json(const RecordedGeometry& g) {
   ojson j;
-  j["ground"] = {{"point_m", {0, 0, 0}}, {"normal", {0, 0, 1}}};
+  // The ground's tilt against gravity, uphill along +x (gravity (-g sin s, 0, -g cos s)).
+  const double slope_deg = std::atan2(-g.gravity_mps2[0], -g.gravity_mps2[2]) * 180.0 / M_PI;
+  j["ground"] = {{"point_m", {0, 0, 0}}, {"normal", {0, 0, 1}}, {"slope_deg", tidy(slope_deg)}};
   j["gravity_mps2"] = tidy3(g.gravity_mps2);
   j["total_mass_kg"] = tidy(g.total_mass_kg);
   ojson dofs = ojson::array();
@@ -281,6 +283,7 @@ void check_recording(const nlohmann::json& doc, const std::string& file) {
   const nlohmann::json& ground = c.member(g, "geometry", "ground");
   c.vector3(c.member(ground, "geometry.ground", "point_m"), "geometry.ground.point_m");
   c.vector3(c.member(ground, "geometry.ground", "normal"), "geometry.ground.normal");
+  c.number(c.member(ground, "geometry.ground", "slope_deg"), "geometry.ground.slope_deg");
   const nlohmann::json& dofs = c.array(c.member(g, "geometry", "dofs"), "geometry.dofs");
   if (dofs.size() != static_cast<size_t>(kDofCount))
     c.fail("geometry.dofs", "expected " + std::to_string(kDofCount) + " names, found " + std::to_string(dofs.size()));

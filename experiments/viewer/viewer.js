@@ -123,13 +123,15 @@
   if (!isFinite(minX)) minX = maxX = minY = maxY = 0;
   const cx = Math.round((minX + maxX) / 2), cy = Math.round((minY + maxY) / 2);
   const size = 2 * Math.ceil(Math.max(4, maxX - minX + 3, maxY - minY + 3) / 2);
+  // Few shader programs and render states (Lambert surfaces, opaque lines with colours mixed
+  // with the ground's by hand, no shadow map): in a software renderer compiling them is most of
+  // the opening time. The grid shows the motion; the CoM's ground point shows the height.
+  const groundColor = new THREE.Color(0xcfc9bb);
+  const mix = (color, opacity) => new THREE.Color(color).lerp(groundColor, 1 - opacity);
   const ground = new THREE.Mesh(new THREE.PlaneBufferGeometry(size * 3, size * 3),
-    new THREE.MeshLambertMaterial({ color: 0xcfc9bb }));
+    new THREE.MeshLambertMaterial({ color: groundColor }));
   ground.position.set(cx, cy, 0);
   world.add(ground);
-  // Two shader programs in the whole scene (Lambert surfaces and plain lines), no shadow
-  // map: each program costs the first frame a compile, most of the opening time in a
-  // software renderer. The grid shows the motion; the CoM's ground point shows the height.
   function grid(step, color, opacity, z) {
     const n = Math.round(size / step), pts = [];
     for (let k = 0; k <= n; ++k) {
@@ -138,7 +140,7 @@
       pts.push(new THREE.Vector3(cx - size / 2, cy + u, z), new THREE.Vector3(cx + size / 2, cy + u, z));
     }
     world.add(new THREE.LineSegments(new THREE.BufferGeometry().setFromPoints(pts),
-      new THREE.LineBasicMaterial({ color, transparent: true, opacity })));
+      new THREE.LineBasicMaterial({ color: mix(color, opacity) })));
   }
   grid(0.1, 0x9aa3ad, 0.35, 0.0004);
   grid(1.0, 0x59636e, 0.8, 0.0008);
@@ -163,7 +165,7 @@
     const side = gb.name.startsWith('l_') ? 'l' : gb.name.startsWith('r_') ? 'r' : 'c';
     const material = new THREE.MeshLambertMaterial({ color: sideColor[side] });
     const soleMaterial = new THREE.MeshLambertMaterial({ color: 0x5b4636 });
-    const edges = new THREE.LineBasicMaterial({ color: 0x39424d, transparent: true, opacity: 0.55 });
+    const edges = new THREE.LineBasicMaterial({ color: new THREE.Color(0x39424d).lerp(new THREE.Color(sideColor[side]), 0.45) });
     for (const s of gb.shapes) {
       const geo = s.type === 'sphere' ? new THREE.SphereBufferGeometry(s.radius_m, 16, 12)
                                       : new THREE.BoxBufferGeometry(s.size_m[0], s.size_m[1], s.size_m[2]);
@@ -511,13 +513,15 @@
     ctx.strokeStyle = '#e3e7ec'; ctx.fillStyle = '#5b6677'; ctx.lineWidth = 1;
     const ys = niceStep(hi - lo, 4);
     ctx.textAlign = 'right'; ctx.textBaseline = 'middle';
-    for (let v = Math.ceil(lo / ys) * ys; v <= hi; v += ys) {
+    for (let k = Math.ceil(lo / ys); k * ys <= hi; ++k) {
+      const v = k * ys;  // k x step: no 1e-17 for a zero
       ctx.beginPath(); ctx.moveTo(L, Y(v)); ctx.lineTo(w - R, Y(v)); ctx.stroke();
       ctx.fillText(+v.toPrecision(3), L - 4, Y(v));
     }
     const xs = niceStep(tb - ta, 6);
     ctx.textAlign = 'center'; ctx.textBaseline = 'top';
-    for (let t = Math.ceil(ta / xs) * xs; t <= tb + 1e-9; t += xs) {
+    for (let k = Math.ceil(ta / xs); k * xs <= tb + 1e-9; ++k) {
+      const t = k * xs;
       ctx.beginPath(); ctx.moveTo(X(t), Tp); ctx.lineTo(X(t), h - Bt); ctx.stroke();
       ctx.fillText(+t.toPrecision(4) + (t + xs > tb ? ' s' : ''), X(t), h - Bt + 2);
     }
