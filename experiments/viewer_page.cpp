@@ -1,5 +1,6 @@
 #include "experiments/viewer_page.hpp"
 
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 
@@ -38,7 +39,10 @@ std::string script_safe_json(const std::string& text) {
 
 }  // namespace
 
-std::string default_three_js_path() { return WALKER_THREE_JS; }
+std::string default_three_js_path() {
+  const char* env = std::getenv("WALKER_THREE_JS");
+  return env && *env ? env : "/usr/share/javascript/three/three.min.js";
+}
 
 std::string load_three_js(const std::string& three_js_path) {
   const std::string three = read_file(three_js_path);
@@ -73,26 +77,25 @@ std::string viewer_page_html(const std::string& recording_json, const std::strin
   return page;
 }
 
-nlohmann::ordered_json recording_document(const TrialRecording& rec, const TrialResult& result,
-                                          const nlohmann::ordered_json& setup, const nlohmann::json& physics,
+nlohmann::ordered_json recording_document(const TrialRecording& rec, const TrialResult& result, const TrialSetup& setup,
                                           const std::string& title) {
-  nlohmann::ordered_json context = make_context(make_run_context(nlohmann::json::parse(setup.dump()), physics, 0, 1));
+  const nlohmann::ordered_json setup_json = setup.to_json();
+  nlohmann::ordered_json context =
+      make_context(make_run_context(nlohmann::json::parse(setup_json.dump()), to_json(setup.physics()), 0, 1));
   context["title"] = title;
-  nlohmann::ordered_json doc = recording_json(rec, result, setup, context);
+  nlohmann::ordered_json doc = recording_json(rec, result, setup_json, context);
   check_recording(nlohmann::json::parse(doc.dump()), title);  // what this walker writes, it must read
   return doc;
 }
 
 TrialResult write_trial_replay(const std::string& html_path, const std::string& title, const TrialSetup& setup,
-                               std::shared_ptr<const LearnedGait> gait, TrialOptions options, double record_hz,
-                               const std::string& three_js_path) {
+                               std::shared_ptr<const LearnedGait> gait, double record_hz, const std::string& three_js_path) {
   const std::string three = load_three_js(three_js_path);
-  options.record = true;
-  options.record_dt_s = 1.0 / record_hz;
-  const TrialResult r = run_trial(hoap2_model(), gait, setup.condition, setup.gains, options);
-  nlohmann::ordered_json s = nlohmann::ordered_json::parse(to_json(setup).dump());
-  s["control_dt_s"] = options.control_dt_s;
-  write_text_atomic(html_path, viewer_page_html(recording_document(*r.recording, r, s, to_json(options.physics), title).dump(), three));
+  RecordOptions record;
+  record.record = true;
+  record.record_dt_s = 1.0 / record_hz;
+  const TrialResult r = run_trial(hoap2_model(), gait, setup, record);
+  write_text_atomic(html_path, viewer_page_html(recording_document(*r.recording, r, setup, title).dump(), three));
   return r;
 }
 

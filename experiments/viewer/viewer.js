@@ -385,12 +385,15 @@
   function rows(pairs) {
     return '<table>' + pairs.map(([k, v]) => '<tr><td>' + esc(k) + '</td><td>' + v + '</td></tr>').join('') + '</table>';
   }
+  // The setup is the trial's whole setup (sim/trial_setup.hpp): condition, reflexes (switches),
+  // variants, gains, readings, scales, controller, physics, each holding what is in effect.
+  const section = (name) => ((rec.setup || {})[name]) || {};
+  const pairs = (obj, digits) => Object.keys(obj).map((k) => [k, typeof obj[k] === 'number' ? fmt(obj[k], digits) : esc(String(obj[k]))]);
   function panel() {
-    const r = rec.result || {}, setup = rec.setup || {}, c = setup.condition || {}, refl = setup.reflexes || {}, ctx = rec.context || {};
-    const on = Object.keys(refl).filter((k) => k.endsWith('_on') && refl[k] === true).map((k) => k.slice(0, -3));
-    // A variant matters only for its reflex (ankle_variant: ankle_on, ...).
-    const variants = Object.keys(refl).filter((k) => typeof refl[k] === 'string' && refl[k.split('_')[0] + '_on'] === true);
-    const gains = Object.keys(refl).filter((k) => typeof refl[k] === 'number');
+    const r = rec.result || {}, c = section('condition'), ctx = rec.context || {};
+    const refl = section('reflexes'), variants = section('variants'), readings = section('readings');
+    const physics = section('physics'), controller = section('controller');
+    const on = Object.keys(refl).filter((k) => refl[k] === true);
     let fall = '–';
     if (fallEvent) fall = esc(fallEvent.cause) + ' at ' + fmt(fallEvent.t_s, 4) + ' s' + (fallEvent.links && fallEvent.links.length ? ' (' + esc(fallEvent.links.join(', ')) + ')' : '');
     let html = '<h1>' + esc(ctx.title || 'walker trial') + '</h1>';
@@ -407,19 +410,22 @@
         ', slope ' + fmt(c.slope_deg) + '°, g ' + fmt(c.gravity_mps2) + ' m/s²'],
       ['trial', fmt(c.duration_s) + ' s, start phase ' + fmt(c.start_phase_rad) + ' rad'],
       ['reflexes on', on.length ? esc(on.join(', ')) : 'none (open loop)'],
-      ['variants', variants.length ? variants.map((k) => esc(k + ' ' + refl[k])).join(', ') : '–']]);
-    html += '<details><summary>gains (thesis units)</summary>' + rows(gains.map((k) => [k, fmt(refl[k], 4)])) + '</details>';
+      ['variants', Object.keys(variants).length ? Object.keys(variants).map((k) => esc(k + ' ' + variants[k])).join(', ') : '–'],
+      ['physics', esc((physics.physics || '') + (physics.dt_s ? ', step ' + fmt(physics.dt_s) + ' s' : '') +
+        (controller.control_dt_s ? ', control ' + fmt(controller.control_dt_s) + ' s' : ''))]]);
+    html += '<details><summary>gains (thesis units)</summary>' + rows(pairs(section('gains'), 4)) + '</details>';
+    html += '<details><summary>readings, scales, controller, physics</summary>' +
+      rows(pairs(readings).concat(pairs(section('scales'), 4), pairs(controller, 4), pairs(physics, 4))) + '</details>';
     html += '<details><summary>recording</summary>' + rows([
       ['frames', N + ' at ' + fmt(1 / F.record_dt_s) + ' Hz, t ' + fmt(t0) + '–' + fmt(t1, 4) + ' s'],
-      ['made by', esc('walker ' + (ctx.version || '') + ' ' + (ctx.git_commit || '') + ' ' + (ctx.date_utc || ''))],
-      ['physics', esc(JSON.stringify(ctx.physics || {}))]]) + '</details>';
+      ['made by', esc('walker ' + (ctx.version || '') + ' ' + (ctx.git_commit || '') + ' ' + (ctx.date_utc || ''))]]) + '</details>';
     $('panel').innerHTML = html;
   }
 
   // --- Plots, synchronised to the timeline. -------------------------------------------------
   const jointDefault = (() => {
-    const r = (rec.setup || {}).reflexes || {};
-    const name = r.hip_on ? 'r_hip2' : r.knee_on ? 'r_knee' : r.ankle_on ? 'r_ankle2' : r.sagittal_on ? 'r_ankle1' : r.torso_on ? 'torso' : 'r_hip2';
+    const r = section('reflexes');
+    const name = r.hip ? 'r_hip2' : r.knee ? 'r_knee' : r.ankle ? 'r_ankle2' : r.sagittal ? 'r_ankle1' : r.torso ? 'torso' : 'r_hip2';
     return Math.max(0, DOFS.indexOf(name));
   })();
   state.joint = jointDefault;

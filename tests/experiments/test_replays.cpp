@@ -105,7 +105,7 @@ TEST(Replays, RecordsAndOptimizeWriteTheirWinnersReplay) {
 
   const fs::path opt = fresh_dir("optimize");
   fs::create_directories(opt);
-  o = run_walker("optimize --ankle --budget 3 --search_duration_s 1 --final_duration_s 1 --finalists 1 --check_phases_rad 1 "
+  o = run_walker("optimize --ankle --space B_ankle:0.001:3:log --budget 3 --search_duration_s 1 --final_duration_s 1 --finalists 1 --check_phases_rad 1 "
                  "--quiet --out " + (opt / "o.json").string());
   ASSERT_EQ(o.code, 0) << o.output;
   ASSERT_TRUE(fs::exists(opt / "o_replay.html"));
@@ -114,7 +114,7 @@ TEST(Replays, RecordsAndOptimizeWriteTheirWinnersReplay) {
   EXPECT_EQ(table["replay"]["file"], (opt / "o_replay.html").string());
   EXPECT_EQ(embedded_recording(opt / "o_replay.html")["result"]["walk_time_s"],
             table["best"]["per_condition"][0]["trial"]["walk_time_s"]);
-  o = run_walker("optimize --ankle --budget 3 --search_duration_s 1 --final_duration_s 1 --finalists 1 --check_phases_rad 1 "
+  o = run_walker("optimize --ankle --space B_ankle:0.001:3:log --budget 3 --search_duration_s 1 --final_duration_s 1 --finalists 1 --check_phases_rad 1 "
                  "--quiet --replay none --out " + (opt / "p.json").string());
   ASSERT_EQ(o.code, 0) << o.output;
   EXPECT_FALSE(fs::exists(opt / "p_replay.html"));

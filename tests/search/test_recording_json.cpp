@@ -21,16 +21,15 @@ struct Recorded {
 
 const Recorded& recorded() {
   static const Recorded r = [] {
-    Condition c;
-    c.duration_s = 60.0;  // falls within seconds
-    TrialOptions o;
+    TrialSetup s;
+    s.set("speed", 1.1);
+    s.set("duration_s", 60.0);  // falls within seconds
+    RecordOptions o;
     o.record = true;
     o.record_dt_s = 0.02;
     Recorded out;
-    out.result = run_trial(hoap2_model(), std::make_shared<const LearnedGait>(read_gait_file(default_gait_path())), c,
-                           ReflexGains{}, o);
-    const nlohmann::ordered_json setup = {{"condition", {{"speed", 1.1}}}, {"reflexes", {{"hip_on", false}}}};
-    out.doc = nlohmann::json::parse(recording_json(*out.result.recording, out.result, setup, {{"title", "test"}}).dump());
+    out.result = run_trial(hoap2_model(), load_gait(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json"), s, o);
+    out.doc = nlohmann::json::parse(recording_json(*out.result.recording, out.result, s.to_json(), {{"title", "test"}}).dump());
     return out;
   }();
   return r;

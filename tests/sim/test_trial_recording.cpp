@@ -12,8 +12,14 @@ using namespace walker;
 namespace {
 
 std::shared_ptr<const LearnedGait> gait() {
-  static const auto g = std::make_shared<const LearnedGait>(read_gait_file(default_gait_path()));
+  static const auto g = load_gait(std::string(WALKER_SOURCE_DIR) + "/core/data/hoap2_gait.json");
   return g;
+}
+
+TrialSetup setup(const std::vector<std::pair<std::string, std::string>>& values) {
+  TrialSetup s;
+  for (const auto& [name, text] : values) s.set_text(name, text);
+  return s;
 }
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
@@ -30,34 +36,27 @@ void expect_identical(const TrialResult& a, const TrialResult& b) {
   EXPECT_EQ(a.physics_steps, b.physics_steps);
 }
 
-TrialResult run(const Condition& c, const ReflexGains& g, bool record, double record_dt_s = 0.02) {
-  TrialOptions o;
+TrialResult run(const TrialSetup& s, bool record, double record_dt_s = 0.02) {
+  RecordOptions o;
   o.record = record;
   o.record_dt_s = record_dt_s;
-  return run_trial(hoap2_model(), gait(), c, g, o);
+  return run_trial(hoap2_model(), gait(), s, o);
 }
 
 }  // namespace
 
 TEST(TrialRecording, RecordingDoesNotChangeTheResult) {
-  Condition fall;  // the learned CPG alone at x1.1 falls within seconds
-  fall.duration_s = 60.0;
-  Condition walk;
-  walk.speed = 1.0;
-  walk.duration_s = 4.0;
-  ReflexGains hip;
-  hip.hip_on = true;
-  for (const Condition& c : {fall, walk}) {
-    const TrialResult off = run(c, hip, false);
+  // The learned CPG alone at x1.1 falls within seconds; with the hip reflex at x1.0 it walks.
+  for (const TrialSetup& s : {setup({{"speed", "1.1"}, {"duration_s", "60"}}),
+                              setup({{"speed", "1.0"}, {"duration_s", "4"}, {"hip", "1"}})}) {
+    const TrialResult off = run(s, false);
     EXPECT_FALSE(off.recording);
-    for (double dt : {0.01, 0.02, 0.1}) expect_identical(off, run(c, hip, true, dt));
+    for (double dt : {0.01, 0.02, 0.1}) expect_identical(off, run(s, true, dt));
   }
 }
 
 TEST(TrialRecording, HoldsEverySeriesOncePerSampleAndTheFall) {
-  Condition c;
-  c.duration_s = 60.0;
-  const TrialResult r = run(c, ReflexGains{}, true, 0.02);
+  const TrialResult r = run(setup({{"speed", "1.1"}, {"duration_s", "60"}}), true, 0.02);
   ASSERT_EQ(r.status, TrialStatus::fell);
   const TrialRecording& rec = *r.recording;
   const size_t n = rec.t_s.size();
@@ -98,9 +97,7 @@ TEST(TrialRecording, HoldsEverySeriesOncePerSampleAndTheFall) {
 }
 
 TEST(TrialRecording, PosesAndGeometryDescribeTheRobot) {
-  Condition c;
-  c.duration_s = 3.0;
-  const TrialResult r = run(c, ReflexGains{}, true, 0.02);
+  const TrialResult r = run(setup({{"speed", "1.1"}, {"duration_s", "3"}}), true, 0.02);
   const TrialRecording& rec = *r.recording;
   const RecordedGeometry& g = rec.geometry;
   const Hoap2Model& model = hoap2_model();
