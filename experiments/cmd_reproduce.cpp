@@ -34,7 +34,9 @@ int cmd_reproduce(const Args& argv) {
       {OptionSpec::text("tables", d.tables_path, "the thesis tables (the project's copy), relative to the data root"),
        OptionSpec::text("specs", d.specs_dir, "folder of experiment specs, one per thesis table id"),
        OptionSpec::text("only", "", "comma-separated thesis table ids to run (the report keeps the others' last results)"),
-       OptionSpec::flag("list", "only list the thesis tables and whether each spec reads")},
+       OptionSpec::flag("list", "only list the thesis tables and whether each spec reads"),
+       OptionSpec::text("replays", "sections", "replay pages of the thesis's best rows (experiments/replays.hpp): sections, all, none"),
+       OptionSpec::text("three_js", d.three_js_path, "three.js inlined into the replay pages (Debian libjs-three)")},
       batch_options(d));
   const CliArgs args(argv, specs);
   if (print_help_if_asked(args, "walker reproduce [options] [model settings]",
@@ -47,6 +49,13 @@ int cmd_reproduce(const Args& argv) {
   ReproduceRequest r;
   read_batch_options(args, argv, "walker reproduce", r);
   r.tables_path = args.text("tables");
+  try {
+    r.replays = parse_replay_tables(args.text("replays"));
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--replays: ") + e.what());
+  }
+  r.three_js_path = args.text("three_js");
+  r.three_js_explicit = args.has("three_js");
   r.specs_dir = args.text("specs");
   if (args.has("only")) {
     r.only = split_ids(args.text("only"));

@@ -7,6 +7,7 @@
 #include "experiments/commands.hpp"
 #include "experiments/common_options.hpp"
 #include "experiments/setup_options.hpp"
+#include "experiments/viewer_page.hpp"
 #include "core/gait_file.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
@@ -17,7 +18,10 @@ int cmd_run(const Args& argv) {
   std::vector<OptionSpec> specs = {
       OptionSpec::text("config", "", "a setup file, FILE or FILE#/json/pointer (options given here override it)"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
-      OptionSpec::text("record", "", "write the time series to this CSV file"),
+      OptionSpec::text("record", "", "write the time series: FILE.json the recording (experiments/RECORDING.md), else CSV"),
+      OptionSpec::number({"record_hz", "Hz", 50, 0.1, 1000, "recording rate (rounded to whole control steps)"}),
+      OptionSpec::text("view", "", "write the replay page of this trial (as walker view) to this HTML file"),
+      OptionSpec::text("three_js", default_three_js_path(), "three.js inlined by --view (Debian libjs-three)"),
       OptionSpec::flag("json", "print the setup and the result as JSON (the setup reads back with --config)")};
   specs = concat(specs, setup_options());
   const CliArgs args(argv, specs);
@@ -36,13 +40,29 @@ int cmd_run(const Args& argv) {
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--") + e.what());
   }
-  const std::string record_path = args.text("record");
+  const std::string record_path = args.text("record"), view = args.text("view");
   if (!record_path.empty()) require_writable_parent(record_path, "--record");
+  if (!view.empty()) require_writable_parent(view, "--view");
   RecordOptions record;
-  record.record = !record_path.empty();
+  record.record = !record_path.empty() || !view.empty();
+  record.record_dt_s = 1.0 / args.number("record_hz");
+  const double control_dt_s = setup.controller().control_dt_s;
+  if (record.record_dt_s < control_dt_s * (1 - 1e-9))
+    throw UsageError("--record_hz: at most the control rate, " + std::to_string(1.0 / control_dt_s) + " Hz");
+  const bool record_json = record_path.size() > 5 && record_path.compare(record_path.size() - 5, 5, ".json") == 0;
+  const std::string three_js = view.empty() ? "" : load_three_js(args.text("three_js"));  // fail before the trial
   const auto gait = load_gait(args.text("gait"));
   const TrialResult r = run_trial(hoap2_model(), gait, setup, record);
-  if (r.recording) write_text_atomic(record_path, recording_csv(*r.recording));
+  if (r.recording) {
+    if (!record_path.empty() && !record_json) write_text_atomic(record_path, recording_csv(*r.recording));
+    if (record_json || !view.empty()) {
+      std::string title = "walker run";
+      for (const auto& a : argv) title += " " + a;
+      const std::string doc = recording_document(*r.recording, r, setup, title).dump();
+      if (record_json) write_text_atomic(record_path, doc + "\n");
+      if (!view.empty()) write_text_atomic(view, viewer_page_html(doc, three_js));
+    }
+  }
   if (args.flag("json")) {
     nlohmann::ordered_json j;
     j["setup"] = setup.to_json();

@@ -8,6 +8,7 @@ const std::vector<Command>& commands() {
       {"sweep", "run one experiment spec of your own (rows, ranges, products over any setting)", cmd_sweep},
       {"fidelity", "which readings and physics reproduce the thesis: the fidelity study", cmd_fidelity},
       {"run", "one closed-loop trial (CPG + reflexes) under one condition", cmd_run},
+      {"view", "a trial recording as one self-contained HTML replay page", cmd_view},
       {"learn", "learn the CPG from the walk file and write the gait file", cmd_learn},
       {"stand", "stand still and report mass and the eight sole sensors", cmd_stand},
       {"replay", "replay the real walk open loop on the model", cmd_replay},

@@ -141,6 +141,16 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
+  std::set<std::string> replay_ids = replay_table_ids(r.replays, all_specs, thesis_doc.at("tables"));
+  if (!replay_ids.empty()) {
+    try {
+      load_three_js(r.three_js_path);  // before the trials, not after them
+    } catch (const UsageError& e) {
+      if (r.three_js_explicit) throw;
+      std::cerr << "walker reproduce: no replay pages: " << e.what() << "\n";
+      replay_ids.clear();
+    }
+  }
 
   BatchOutcome out;
   out.specs = chosen;
@@ -149,7 +159,11 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
 
   TablesById all = earlier;
   for (size_t i = 0; i < chosen.size(); ++i) {
-    const auto table = table_with_context(chosen[i], out.run.tables[i], run, out.run.identity);
+    auto table = table_with_context(chosen[i], out.run.tables[i], run, out.run.identity);
+    if (replay_ids.count(chosen[i].id)) {
+      table["replays"] = write_table_replays(chosen[i], out.run.tables[i], gait, r.out_dir, r.three_js_path);
+      for (const auto& e : table["replays"]) out.written.push_back(e["file"].get<std::string>());
+    }
     write_result_table(r.out_dir + "/" + chosen[i].id + ".json", table);
     out.written.push_back(chosen[i].id + ".json");
     all[chosen[i].id] = table;

@@ -11,7 +11,9 @@
 
 #include "experiments/experiment_spec.hpp"
 #include "experiments/findings.hpp"
+#include "experiments/replays.hpp"
 #include "experiments/table_runner.hpp"
+#include "experiments/viewer_page.hpp"
 
 namespace walker {
 
@@ -29,6 +31,9 @@ struct BatchRequest {
 struct ReproduceRequest : BatchRequest {
   std::string specs_dir = "experiments/specs";
   std::vector<std::string> only;  // table ids; empty = all
+  ReplayTables replays = ReplayTables::sections;  // replay pages (experiments/replays.hpp)
+  std::string three_js_path = default_three_js_path();
+  bool three_js_explicit = false;  // a missing three.js is then an error, not a warning
 };
 
 struct BatchOutcome {
