@@ -131,7 +131,7 @@ if(Python3_Interpreter_FOUND)
   add_test(NAME viewer_browser
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/viewer/browser_test.py
                    --walker $<TARGET_FILE:walker> --work ${CMAKE_BINARY_DIR}/viewer_browser_test)
-  set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300
+  set_tests_properties(viewer_browser PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 300 LABELS smoke
                        ENVIRONMENT "WALKER_DATA_DIR=${CMAKE_SOURCE_DIR}")
 else()
   add_test(NAME viewer_browser COMMAND sh -c "echo 'viewer_browser: python3 not found (apt-get install python3)'; exit 1")

@@ -18,7 +18,7 @@ struct PlotSeries {
   double width_px = 1.5;
   bool dashed = false;
   bool line = true;     // false: markers only
-  std::string marker;   // "", "circle" (filled), "ring" (open circle) or "triangle"
+  std::string marker = "";  // "", "circle" (filled), "ring" (open circle) or "triangle"
 };
 
 struct PlotSpec {
@@ -31,7 +31,7 @@ struct PlotSpec {
   double y_min = std::nan(""), y_max = std::nan("");  // fixed y range (NaN: from the data)
   int legend_columns = 3;     // with legend_below
   bool legend_below = false;  // the legend under the axes, never over the data
-  std::string note;           // a line of text under the title (e.g. "every trial fell")
+  std::string note = "";      // a line of text under the title (e.g. "every trial fell")
 };
 
 // One plot as a complete SVG document of width x height px.

@@ -59,6 +59,8 @@ std::string render_fidelity_section(const std::string& dir) {
     << f["design"].value("repeats", 3) << " start phases, rows whose phases disagree at "
     << f["design"].value("fragile_repeats", 6) << ".\n\n";
   o << "**Criterion**, stated in the design file before the study ran: " << f.value("criterion", "") << "\n\n";
+  for (const auto& a : f["design"].value("amendments", ojson::array()))
+    o << "**Amendment to the design:** " << a.get<std::string>() << "\n\n";
   o << "**Chosen model:** " << chosen->value("label", "") << " (" << chosen->value("id", "") << ", S_cal "
     << num(chosen->value("score", 0.0)) << "). Today's model before the study, " << baseline->value("label", "")
     << ", scores S_cal " << num(baseline->value("score", 0.0)) << ".\n\n";

@@ -90,6 +90,7 @@ struct Study {
   int repeats = 3, fragile_repeats = 6;
   std::vector<SweepRow> screening;
   std::size_t refine_top = 2, heldout_top = 3;
+  int refine_rounds = 1;  // > 1: climb, one change a round, while a change raises S_cal
   std::vector<OneAtATime> refine, sensitivity;
   std::vector<std::string> sensitivity_exclude;
   nlohmann::json source;
@@ -125,6 +126,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& table_
   s.source = cfg.node();
   cfg.string("id", "");
   cfg.string("about", "");
+  cfg.strings("amendments");
   auto tables = [&](const std::string& key) {
     cfg.require(key);
     std::vector<std::string> v = cfg.strings(key);
@@ -148,6 +150,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& table_
   s.screening = expand_sweep(cfg.child("screening"));
   ConfigReader refine = cfg.child("refine");
   s.refine_top = static_cast<std::size_t>(refine.integer("top", 2, 1, 100));
+  s.refine_rounds = refine.integer("rounds", 1, 1, 20);
   s.refine = read_oat(refine, "one_at_a_time");
   s.heldout_top = static_cast<std::size_t>(cfg.child("heldout_models").integer("top", 3, 0, 100));
   ConfigReader sens = cfg.child("sensitivity");
@@ -366,15 +369,32 @@ class StudyRunner {
       screened.push_back(model(s, "screening"));
     }
     run_stage("A_screening", screened, cal);
-    // B. Refinement around the best of A.
+    // B. Refinement around the best of A: every single change; with rounds > 1, the best change
+    // is kept and the next round starts from it, until no change raises S_cal.
     std::vector<std::size_t> top = ranked(screened);
     top.resize(std::min(top.size(), r_.quick ? std::size_t{1} : study_.refine_top));
     std::vector<OneAtATime> refine = study_.refine;
     if (r_.quick && !refine.empty()) refine = {OneAtATime{refine[0].name, {refine[0].values[0]}}};
     std::vector<std::size_t> refined;
-    for (std::size_t t : top)
-      for (std::size_t m : alternatives(t, refine, "refine")) refined.push_back(m);
-    run_stage("B_refine", refined, cal);
+    std::vector<std::size_t> current = top;
+    for (int round = 1; round <= (r_.quick ? 1 : study_.refine_rounds) && !current.empty(); ++round) {
+      std::vector<std::size_t> tried;
+      std::vector<std::vector<std::size_t>> by_start;
+      for (std::size_t t : current) {
+        by_start.push_back(alternatives(t, refine, "refine"));
+        tried.insert(tried.end(), by_start.back().begin(), by_start.back().end());
+      }
+      run_stage("B_refine_" + std::to_string(round), tried, cal);
+      refined.insert(refined.end(), tried.begin(), tried.end());
+      std::vector<std::size_t> next;
+      for (std::size_t i = 0; i < current.size(); ++i) {
+        std::vector<std::size_t> pool = by_start[i];
+        pool.push_back(current[i]);
+        const std::size_t best = ranked(pool).at(0);
+        if (best != current[i]) next.push_back(best);
+      }
+      current = next;
+    }
     std::vector<std::size_t> candidates = screened;
     candidates.insert(candidates.end(), refined.begin(), refined.end());
     std::sort(candidates.begin(), candidates.end());

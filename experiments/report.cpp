@@ -34,7 +34,6 @@ double walk_value(const ojson& v, double inf_value = 60.0) {
   return kNaN;
 }
 
-bool walks_on(const ojson& v) { return v.is_string() && v.get<std::string>() == "inf"; }
 
 const ojson* table(const TablesById& t, const std::string& id) {
   const auto it = t.find(id);
