@@ -47,7 +47,9 @@ int cmd_run(const Args& argv) {
   record.record = !record_path.empty() || !view.empty();
   record.record_dt_s = 1.0 / args.number("record_hz");
   const double control_dt_s = setup.controller().control_dt_s;
-  if (record.record_dt_s < control_dt_s * (1 - 1e-9))
+  // The default 50 Hz records every control step where the control rate is lower (webots32:
+  // 31.25 Hz); a rate asked for explicitly must be reachable.
+  if (record.record && args.has("record_hz") && record.record_dt_s < control_dt_s * (1 - 1e-9))
     throw UsageError("--record_hz: at most the control rate, " + std::to_string(1.0 / control_dt_s) + " Hz");
   const bool record_json = record_path.size() > 5 && record_path.compare(record_path.size() - 5, 5, ".json") == 0;
   const std::string three_js = view.empty() ? "" : load_three_js(args.text("three_js"));  // fail before the trial
