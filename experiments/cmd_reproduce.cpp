@@ -34,6 +34,7 @@ int cmd_reproduce(const Args& argv) {
       {OptionSpec::text("tables", d.tables_path, "the thesis tables (the project's copy), relative to the data root"),
        OptionSpec::text("specs", d.specs_dir, "folder of experiment specs, one per thesis table id"),
        OptionSpec::text("only", "", "comma-separated thesis table ids to run (the report keeps the others' last results)"),
+       OptionSpec::text("beside", "", "another reproduce's output folder, shown beside ours in REPORT.md"),
        OptionSpec::flag("list", "only list the thesis tables and whether each spec reads"),
        OptionSpec::text("replays", "sections", "replay pages of the thesis's best rows (experiments/replays.hpp): sections, all, none"),
        OptionSpec::text("three_js", d.three_js_path, "three.js inlined into the replay pages (Debian libjs-three)")},
@@ -57,6 +58,7 @@ int cmd_reproduce(const Args& argv) {
   r.three_js_path = args.text("three_js");
   r.three_js_explicit = args.has("three_js");
   r.specs_dir = args.text("specs");
+  r.beside_dir = args.text("beside");
   if (args.has("only")) {
     r.only = split_ids(args.text("only"));
     if (r.only.empty()) throw UsageError("--only: no table id given");

@@ -107,8 +107,14 @@ std::vector<std::string> write_report_figures(const TablesById& t, const std::st
 
 std::string render_report(const TablesById& t, const std::vector<std::string>& order, const ojson& run,
                           const std::vector<Finding>& findings, const std::vector<std::string>& figures,
-                          const std::string& extra_markdown) {
+                          const std::string& extra_markdown, const BesideTables* beside) {
   std::ostringstream o;
+  // The beside run's table, and its row i, when there is one.
+  auto beside_table = [&](const std::string& id) -> const ojson* {
+    if (!beside) return nullptr;
+    const auto it = beside->tables.find(id);
+    return it == beside->tables.end() ? nullptr : &it->second;
+  };
   o << "# Reproduction of the thesis tables\n\n";
   o << "Produced by `" << run.value("command", "walker reproduce") << "`; never edited by hand.\n\n";
   o << "| | |\n|---|---|\n";
@@ -116,13 +122,17 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
     if (run["context"].contains(k)) o << "| " << k << " | " << cell(run["context"][k]) << " |\n";
   o << "| trials | " << cell(run["jobs"]) << " (" << cell(run["evaluated"]) << " run, " << cell(run["resumed"]) << " resumed) |\n";
   o << "| wall time | " << cell(run["wall_time_s"]) << " s |\n";
-  o << "| physics | " << run["context"]["physics"].dump() << " |\n\n";
+  o << "| model | " << run.value("model", "") << " |\n";
+  o << "| physics | " << run["context"]["physics"].dump() << " |\n";
+  if (beside) o << "| beside | " << beside->label << " (the column \"beside\") |\n";
+  o << "\n";
   o << "## How to read this\n\n"
        "- **Walk time** is counted from the start of the CPG (after a 0.5 s settle) to the fall; `∞` means the robot was "
        "still walking when the trial ended (60 s, the thesis's \"ever, for us, means at least one minute\").\n"
-       "- **Repeats**: each trial row runs at three CPG start phases (0, 2π/3, 4π/3 rad); the table shows the median "
-       "(∞ when the median trial walks on) and the share of the three that walk on. Walk times near a stability "
-       "boundary are chaotic (sim/README.md), so one trial is one sample.\n"
+       "- **Repeats**: each trial row runs at three CPG start phases (0, 2π/3, 4π/3 rad), and a row whose phases "
+       "disagree at more when --fragile_repeats says so; the table shows the median (∞ when the median trial walks on) "
+       "and the share that walk on. A row is **fragile** when some but at most half of its phases walk on. Walk times "
+       "near a stability boundary are chaotic (sim/README.md), so one trial is one sample.\n"
        "- **Falls** (sim/fall_detector.hpp): a body other than a foot touches the ground, the waist drops below 0.15 m, "
        "or the torso tilts more than 1 rad.\n"
        "- **Gains** are entered in thesis units and mapped to SI once, in core/reflex_scales.hpp; where a scale is a "
@@ -136,17 +146,32 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
        "start phase, recorded at 25 Hz.\n"
        "- The thesis ran Webots with its own (unpublished) controller code; this workbench rebuilds the robot in ODE. "
        "Disagreement is a finding, not an error to be tuned away.\n\n";
-  o << "## Summary\n\n| table | section | rows | walks-on agreement | rank correlation |\n|---|---|---|---|---|\n";
+  o << "## Summary\n\n| table | section | rows | walks-on agreement | rank correlation |"
+    << (beside ? " beside: walks-on agreement |" : "") << "\n|---|---|---|---|---|" << (beside ? "---|" : "") << "\n";
+  auto share = [&](const ojson& a) {
+    return a.contains("walks_on_agreement_share") ? fmt(a["walks_on_agreement_share"].get<double>()) : std::string("–");
+  };
   for (const auto& id : order) {
     const auto it = t.find(id);
     if (it == t.end()) continue;
     const ojson& a = it->second["agreement"];
     o << "| [" << id << "](#" << id << ") | " << cell(it->second["section"]) << " | " << it->second["rows"].size() << " | "
-      << (a.contains("walks_on_agreement_share") ? fmt(a["walks_on_agreement_share"].get<double>()) : "–") << " | "
-      << cell(a.value("rank_correlation", ojson(nullptr))) << " |\n";
+      << share(a) << " | " << cell(a.value("rank_correlation", ojson(nullptr))) << " |";
+    if (beside) o << " " << (beside_table(id) ? share((*beside_table(id))["agreement"]) : "–") << " |";
+    o << "\n";
   }
-  o << "\n## The thesis's findings, checked\n\n| finding | verdict | our evidence |\n|---|---|---|\n";
-  for (const auto& f : findings) o << "| " << f.section << ": " << f.claim << " | **" << f.verdict << "** | " << f.evidence << " |\n";
+  o << "\n## The thesis's findings, checked\n\n| finding | verdict | our evidence |" << (beside ? " beside |" : "")
+    << "\n|---|---|---|" << (beside ? "---|" : "") << "\n";
+  for (const auto& f : findings) {
+    o << "| " << f.section << ": " << f.claim << " | **" << f.verdict << "** | " << f.evidence << " |";
+    if (beside) {
+      std::string v = "–";
+      for (const auto& b : beside->findings)
+        if (b.id == f.id) v = b.verdict;
+      o << " " << v << " |";
+    }
+    o << "\n";
+  }
   if (!extra_markdown.empty()) o << "\n" << extra_markdown << "\n";
   if (!figures.empty()) {
     o << "\n## Figures\n\n";
@@ -163,9 +188,14 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
       for (const auto& a : tbl["assumptions"]) o << "- " << a.get<std::string>() << "\n";
       o << "\n";
     }
+    const ojson* bt = beside_table(id);
     o << "| row | parameters | thesis " << (tbl.contains("thesis") ? tbl["thesis"].value("key", "") : "") << " | ours " << tbl.value("measure", "")
-      << " | walks on | status |\n|---|---|---|---|---|---|\n";
+      << " | walks on | status |" << (bt ? " beside |" : "") << "\n|---|---|---|---|---|---|" << (bt ? "---|" : "") << "\n";
     for (const auto& row : tbl["rows"]) {
+      std::string beside_cell;
+      if (bt)
+        for (const auto& b : (*bt)["rows"])
+          if (b.value("label", "") == row.value("label", "")) beside_cell = " " + cell(b["compare"]["ours"]) + " |";
       std::string params;
       for (const auto& [k, v] : row["values"].items()) params += (params.empty() ? "" : ", ") + k + " = " + cell(v);
       const std::string label = row.value("label", "");
@@ -175,7 +205,7 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
         << (row.contains("walks_on_share") ? fmt(row["walks_on_share"].get<double>() * row["repeats"].size(), 2) + "/" +
                                                  std::to_string(row["repeats"].size())
                                            : "–")
-        << " | " << cell(row.value("status", ojson(""))) << " |\n";
+        << " | " << cell(row.value("status", ojson(""))) << " |" << (bt ? (beside_cell.empty() ? " – |" : beside_cell) : "") << "\n";
     }
     const ojson& a = tbl["agreement"];
     o << "\nAgreement: walks-on " << (a.contains("walks_on_agreement_share") ? fmt(a["walks_on_agreement_share"].get<double>()) : "–")

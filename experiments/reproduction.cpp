@@ -80,6 +80,14 @@ nlohmann::ordered_json read_table(const std::string& path) {
   return t;
 }
 
+// The model settings a run set explicitly, for reports ("physics webots, ankle_c body").
+std::string model_summary(const TrialSetup& model) {
+  std::string s;
+  for (const Setting& st : model.registry().settings())
+    if (model.is_explicit(st.name)) s += (s.empty() ? "" : ", ") + st.name + " " + setting_value_text(st, model.value(st.name));
+  return s.empty() ? "the defaults" : s;
+}
+
 nlohmann::ordered_json table_with_context(const ExperimentSpec& spec, const nlohmann::ordered_json& body,
                                           const TableRunOptions& run, const RunIdentity& identity) {
   const nlohmann::json config = {{"spec", spec.source}, {"model", run.model.to_json(false)}, {"quick", run.quick}};
@@ -87,15 +95,8 @@ nlohmann::ordered_json table_with_context(const ExperimentSpec& spec, const nloh
   ctx.identity = identity;
   nlohmann::ordered_json table = new_result_table(ctx);
   for (const auto& [k, v] : body.items()) table[k] = v;
+  table["model"] = model_summary(run.model);
   return table;
-}
-
-// The model settings a run set explicitly, for reports ("physics webots, ankle_c body").
-std::string model_summary(const TrialSetup& model) {
-  std::string s;
-  for (const Setting& st : model.registry().settings())
-    if (model.is_explicit(st.name)) s += (s.empty() ? "" : ", ") + st.name + " " + setting_value_text(st, model.value(st.name));
-  return s.empty() ? "the defaults" : s;
 }
 
 // A model setting that acts in none of the rows would do nothing: an input error.
@@ -137,6 +138,18 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   for (const auto& id : order) {
     const std::string path = r.out_dir + "/" + id + ".json";
     if (std::find(selected.begin(), selected.end(), id) == selected.end() && fs::exists(path)) earlier[id] = read_table(path);
+  }
+  BesideTables beside;
+  if (!r.beside_dir.empty()) {
+    std::error_code bec;
+    if (!fs::is_directory(r.beside_dir, bec)) throw UsageError("--beside: no folder '" + r.beside_dir + "'");
+    for (const auto& id : order) {
+      const std::string path = r.beside_dir + "/" + id + ".json";
+      if (fs::exists(path)) beside.tables[id] = read_table(path);
+    }
+    if (beside.tables.empty()) throw UsageError("--beside: no result table in '" + r.beside_dir + "'");
+    beside.label = beside.tables.begin()->second.value("model", r.beside_dir) + " (" + r.beside_dir + ")";
+    beside.findings = check_findings(all_specs, beside.tables);
   }
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
@@ -189,7 +202,8 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   info["wall_time_s"] = out.run.wall_time_s;
   write_text_atomic(r.out_dir + "/REPORT.md",
                     render_report(all, order, info, out.findings, figures,
-                                  render_fidelity_section(r.out_dir) + "\n" + render_records_section(r.out_dir)));
+                                  render_fidelity_section(r.out_dir) + "\n" + render_records_section(r.out_dir),
+                                  r.beside_dir.empty() ? nullptr : &beside));
   out.written.push_back("REPORT.md");
   if (!r.keep_checkpoint) fs::remove(run.checkpoint_path);
   return out;

@@ -34,6 +34,7 @@ struct ReproduceRequest : BatchRequest {
   ReplayTables replays = ReplayTables::sections;  // replay pages (experiments/replays.hpp)
   std::string three_js_path = default_three_js_path();
   bool three_js_explicit = false;  // a missing three.js is then an error, not a warning
+  std::string beside_dir;          // another reproduce's output shown beside ours in the report ("" = none)
 };
 
 struct BatchOutcome {
