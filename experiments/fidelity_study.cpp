@@ -88,6 +88,7 @@ struct Study {
   std::string criterion_text;
   double agreement_weight = 0.5, findings_weight = 0.5;
   int repeats = 3, fragile_repeats = 6;
+  std::vector<std::pair<std::string, nlohmann::json>> baseline;  // the model before the study
   std::vector<SweepRow> screening;
   std::size_t refine_top = 2, heldout_top = 3;
   int refine_rounds = 1;  // > 1: climb, one change a round, while a change raises S_cal
@@ -146,6 +147,25 @@ Study read_study(const std::string& path, const std::vector<std::string>& table_
   s.findings_weight = crit.number("findings_weight", 0.5, 0.0, 1.0);
   s.repeats = cfg.integer("repeats", 3, 1, 64);
   s.fragile_repeats = cfg.integer("fragile_repeats", 6, 0, 64);
+  cfg.require("baseline");
+  {
+    ConfigReader base = cfg.child("baseline");
+    TrialSetup check;
+    for (const auto& [name, v] : base.node().items()) {
+      if (!trial_registry()->find(name)) base.fail(name, "unknown setting");
+      try {
+        check.set_json(name, v);
+      } catch (const std::invalid_argument& e) {
+        base.fail(name, e.what());
+      }
+      s.baseline.emplace_back(name, v);
+    }
+    base.allow([&] {
+      std::vector<std::string> names;
+      for (const auto& [n, v] : s.baseline) names.push_back(n);
+      return names;
+    }());
+  }
   cfg.require("screening");
   s.screening = expand_sweep(cfg.child("screening"));
   ConfigReader refine = cfg.child("refine");
@@ -359,8 +379,11 @@ class StudyRunner {
     // The smoke version keeps two tables of each group.
     std::vector<std::string> cal = study_.calibration;
     if (r_.quick && cal.size() > 2) cal.resize(2);
-    // A. Screening (and the baseline: today's defaults).
-    std::vector<std::size_t> screened = {model(TrialSetup{}, "baseline")};
+    // A. Screening, and the baseline: the model before the study, named in the design file (so
+    // that it stays the same model when the defaults change after the study).
+    TrialSetup before;
+    for (const auto& [name, v] : study_.baseline) before.set_json(name, v);
+    std::vector<std::size_t> screened = {model(before, "baseline")};
     std::vector<SweepRow> rows = study_.screening;
     if (r_.quick && rows.size() > 2) rows.resize(2);
     for (const SweepRow& row : rows) {
