@@ -70,7 +70,8 @@ std::string render_fidelity_section(const std::string& dir) {
   for (const auto& id : f["judged"]) {
     const ojson* m = find_model(f, id.get<std::string>());
     if (!m) continue;
-    const std::string name = m == chosen ? "**chosen**" : m == baseline ? "baseline" : "next best";
+    const std::string name = m == chosen ? "**chosen**" : m == baseline ? "baseline"
+                             : m->value("stage", "") == "named" ? "named in the design" : "next best";
     o << "| " << name << " | " << m->value("label", "") << " | | |\n";
     o << "| | thesis walks-on rows that walk on (goal >= 80 %) | "
       << ratio((*m)["calibration"], "ours_walk_on_of_those", "thesis_walks_on_rows") << " | "

@@ -27,8 +27,8 @@ using ojson = nlohmann::ordered_json;
 
 // --- Scores ---------------------------------------------------------------------------------
 
-double criterion_score(const GroupScore& c, double agreement_weight, double findings_weight) {
-  return agreement_weight * c.agreement() + findings_weight * c.findings_share();
+double criterion_score(const GroupScore& c, double agreement_weight, double walks_on_weight, double findings_weight) {
+  return agreement_weight * c.agreement() + walks_on_weight * c.walks_on_share() + findings_weight * c.findings_share();
 }
 
 ModelScores score_model(const TablesById& tables, const std::vector<ExperimentSpec>& specs,
@@ -86,11 +86,12 @@ struct OneAtATime {
 struct Study {
   std::vector<std::string> calibration, heldout;
   std::string criterion_text;
-  double agreement_weight = 0.5, findings_weight = 0.5;
+  double agreement_weight = 0.5, walks_on_weight = 0.0, findings_weight = 0.5;
   int repeats = 3, fragile_repeats = 6;
   std::vector<std::pair<std::string, nlohmann::json>> baseline;  // the model before the study
   std::vector<SweepRow> screening;
   std::size_t refine_top = 2, heldout_top = 3;
+  std::vector<std::vector<std::pair<std::string, nlohmann::json>>> also_judged;  // more models for C
   int refine_rounds = 1;  // > 1: climb, one change a round, while a change raises S_cal
   std::vector<OneAtATime> refine, sensitivity;
   std::vector<std::string> sensitivity_exclude;
@@ -144,6 +145,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& table_
   crit.require("text");
   s.criterion_text = crit.string("text", "");
   s.agreement_weight = crit.number("agreement_weight", 0.5, 0.0, 1.0);
+  s.walks_on_weight = crit.number("walks_on_weight", 0.0, 0.0, 1.0);
   s.findings_weight = crit.number("findings_weight", 0.5, 0.0, 1.0);
   s.repeats = cfg.integer("repeats", 3, 1, 64);
   s.fragile_repeats = cfg.integer("fragile_repeats", 6, 0, 64);
@@ -172,7 +174,23 @@ Study read_study(const std::string& path, const std::vector<std::string>& table_
   s.refine_top = static_cast<std::size_t>(refine.integer("top", 2, 1, 100));
   s.refine_rounds = refine.integer("rounds", 1, 1, 20);
   s.refine = read_oat(refine, "one_at_a_time");
-  s.heldout_top = static_cast<std::size_t>(cfg.child("heldout_models").integer("top", 3, 0, 100));
+  ConfigReader judged = cfg.child("heldout_models");
+  s.heldout_top = static_cast<std::size_t>(judged.integer("top", 3, 0, 100));
+  for (ConfigReader m : judged.children("also")) {
+    std::vector<std::pair<std::string, nlohmann::json>> settings;
+    TrialSetup check;
+    for (const auto& [name, v] : m.node().items()) {
+      if (!trial_registry()->find(name)) m.fail(name, "unknown setting");
+      try {
+        check.set_json(name, v);
+      } catch (const std::invalid_argument& e) {
+        m.fail(name, e.what());
+      }
+      settings.emplace_back(name, v);
+      m.allow({name});
+    }
+    s.also_judged.push_back(std::move(settings));
+  }
   ConfigReader sens = cfg.child("sensitivity");
   s.sensitivity_exclude = sens.strings("exclude");
   s.sensitivity = read_oat(sens, "one_at_a_time");
@@ -343,7 +361,7 @@ class StudyRunner {
   void score(std::size_t m) {
     Model& x = models_[m];
     x.scores = score_model(x.tables, specs_, study_.calibration, study_.heldout);
-    x.score = criterion_score(x.scores.calibration, study_.agreement_weight, study_.findings_weight);
+    x.score = criterion_score(x.scores.calibration, study_.agreement_weight, study_.walks_on_weight, study_.findings_weight);
   }
 
   // Models by the criterion: S_cal, then the mean rank correlation, then the study's order.
@@ -359,18 +377,19 @@ class StudyRunner {
     return out;
   }
 
+  // Every single change of `parent` by the one-at-a-time list (changes that leave it as it is are
+  // skipped); `changes` gets each one's text ("knee_leg swing"), relative to this parent.
   std::vector<std::size_t> alternatives(std::size_t parent, const std::vector<OneAtATime>& oat, const std::string& stage,
-                                        bool keep_own = false) {
+                                        std::vector<std::string>* changes = nullptr) {
     std::vector<std::size_t> out;
     for (const OneAtATime& o : oat)
       for (const auto& v : o.values) {
         TrialSetup s = models_[parent].setup;
         s.set_json(o.name, v);
-        if (key_of(s) == key_of(models_[parent].setup)) {
-          if (keep_own) out.push_back(parent);
-          continue;
-        }
-        out.push_back(model(s, stage, models_[parent].id, o.name + " " + value_text(s, o.name)));
+        if (key_of(s) == key_of(models_[parent].setup)) continue;
+        const std::string change = o.name + " " + value_text(s, o.name);
+        out.push_back(model(s, stage, models_[parent].id, change));
+        if (changes) changes->push_back(change);
       }
     return out;
   }
@@ -428,6 +447,15 @@ class StudyRunner {
     std::vector<std::size_t> judged = {chosen};
     for (std::size_t i = 1; i < order.size() && judged.size() < (r_.quick ? 1 : study_.heldout_top); ++i) judged.push_back(order[i]);
     if (std::find(judged.begin(), judged.end(), screened[0]) == judged.end()) judged.push_back(screened[0]);
+    if (!r_.quick)
+      for (const auto& settings : study_.also_judged) {
+        TrialSetup s;
+        for (const auto& [name, v] : settings) s.set_json(name, v);
+        const std::size_t m = model(s, "named");
+        if (std::find(judged.begin(), judged.end(), m) == judged.end()) judged.push_back(m);
+      }
+    // The named models need their calibration tables too (the report puts both groups side by side).
+    run_stage("C_named", judged, cal);
     std::vector<std::string> held = study_.heldout;
     if (r_.quick && held.size() > 2) held.resize(2);
     run_stage("C_heldout", judged, held);
@@ -439,14 +467,15 @@ class StudyRunner {
         all.push_back(id);
     std::vector<OneAtATime> sens = study_.sensitivity;
     if (r_.quick && !sens.empty()) sens.resize(1);
-    std::vector<std::size_t> around = alternatives(chosen, sens, "sensitivity");
+    std::vector<std::string> changes;
+    std::vector<std::size_t> around = alternatives(chosen, sens, "sensitivity", &changes);
     run_stage("D_sensitivity", around, all);
     for (const auto& c : checkpoints_) fs::remove(c);
-    return outcome(chosen, screened[0], judged, around, sens);
+    return outcome(chosen, screened[0], judged, around, changes);
   }
 
   ojson outcome(std::size_t chosen, std::size_t baseline, const std::vector<std::size_t>& judged,
-                const std::vector<std::size_t>& around, const std::vector<OneAtATime>& sens) {
+                const std::vector<std::size_t>& around, const std::vector<std::string>& changes) {
     ojson out;
     out["design"] = study_.source;
     out["criterion"] = study_.criterion_text;
@@ -482,11 +511,11 @@ class StudyRunner {
     // Sensitivity: per changed setting, the findings that flip and the score deltas.
     const Model& c = models_[chosen];
     ojson rank = ojson::array();
-    for (std::size_t m : around) {
-      const Model& x = models_[m];
+    for (std::size_t i = 0; i < around.size(); ++i) {
+      const Model& x = models_[around[i]];
       ojson j;
       j["model"] = x.id;
-      j["change"] = x.change;
+      j["change"] = changes[i];
       ojson flips = ojson::array();
       for (const Finding& f : x.scores.findings) {
         const auto same = std::find_if(c.scores.findings.begin(), c.scores.findings.end(),
@@ -507,7 +536,6 @@ class StudyRunner {
              std::abs(b["heldout_agreement_delta"].get<double>()) + std::abs(b["calibration_agreement_delta"].get<double>());
     });
     out["sensitivity"] = rank;
-    (void)sens;
     return out;
   }
 

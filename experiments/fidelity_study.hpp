@@ -64,8 +64,10 @@ struct ModelScores {
 ModelScores score_model(const TablesById& tables, const std::vector<struct ExperimentSpec>& specs,
                         const std::vector<std::string>& calibration, const std::vector<std::string>& heldout);
 
-// S_cal of the criterion: agreement_weight x agreement + findings_weight x findings share.
-double criterion_score(const GroupScore& calibration, double agreement_weight, double findings_weight);
+// S_cal of the criterion: agreement_weight x agreement + walks_on_weight x the share of the
+// thesis's walks-on rows that walk on + findings_weight x findings share.
+double criterion_score(const GroupScore& calibration, double agreement_weight, double walks_on_weight,
+                       double findings_weight);
 
 // Runs the study and writes <out>/fidelity.json; returns it.
 nlohmann::ordered_json run_fidelity_study(const FidelityRequest& request);

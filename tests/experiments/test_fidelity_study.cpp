@@ -53,7 +53,8 @@ TEST(FidelityScores, CountAgreementWalksOnRowsFragileRowsAndFindingsByGroup) {
   EXPECT_EQ(s.heldout.rows_compared, 1);
   EXPECT_EQ(s.heldout.rows_agree, 0);
   EXPECT_EQ(s.heldout.findings, 0);
-  EXPECT_DOUBLE_EQ(criterion_score(s.calibration, 0.5, 0.5), 0.5 * 2.0 / 3 + 0.5 * 0.5);
+  EXPECT_DOUBLE_EQ(criterion_score(s.calibration, 0.5, 0.0, 0.5), 0.5 * 2.0 / 3 + 0.5 * 0.5);
+  EXPECT_DOUBLE_EQ(criterion_score(s.calibration, 1.0 / 3, 1.0 / 3, 1.0 / 3), (2.0 / 3 + 0.5 + 0.5) / 3);
 }
 
 nlohmann::json fidelity_of(const std::filesystem::path& dir, int threads) {
