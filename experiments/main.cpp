@@ -5,6 +5,8 @@
 #include "core/config_reader.hpp"
 #include "experiments/cli_args.hpp"
 #include "experiments/commands.hpp"
+#include "experiments/resume_command.hpp"
+#include "search/interrupt.hpp"
 
 int main(int argc, char** argv) {
   using namespace walker;
@@ -16,8 +18,19 @@ int main(int argc, char** argv) {
   }
   for (const auto& c : commands()) {
     if (name != c.name) continue;
+    const Args args(argv + 2, argv + argc);
+    install_interrupt_handlers();
+    set_resume_command(resume_command_line(name, args));
     try {
-      return c.run(Args(argv + 2, argv + argc));
+      return c.run(args);
+    } catch (const Interrupted&) {
+      // Exit code 130 = 128 + SIGINT, what a shell reports for a Ctrl-C'd command.
+      announce_interrupt();
+      std::cerr << "walker " << name << ": stopped by "
+                << (interrupt_signal() == 15 ? "SIGTERM" : "SIGINT")
+                << (resume_command().empty() ? "; this command keeps no checkpoint: run it again to start over\n"
+                                             : "; resume with:\n  " + resume_command() + "\n");
+      return 130;
     } catch (const UsageError& e) {
       std::cerr << "walker " << name << ": " << e.what() << "\n";
       return 2;

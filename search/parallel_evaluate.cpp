@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "search/interrupt.hpp"
+
 namespace walker {
 
 Evaluation evaluate_guarded(const EvaluateFn& fn, const ParamRow& row, std::size_t row_index) noexcept {
@@ -16,6 +18,11 @@ Evaluation evaluate_guarded(const EvaluateFn& fn, const ParamRow& row, std::size
   // sensible left to report, and terminate() is the honest outcome.
   try {
     return fn(row, row_index);
+  } catch (const Interrupted&) {
+    // A nested loop stopped: this row is unfinished, not failed (never checkpointed).
+    Evaluation stopped;
+    stopped.status = kInterruptedStatus;
+    return stopped;
   } catch (const std::exception& e) {
     Evaluation err;
     err.status = std::string("error: ") + e.what();
@@ -53,9 +60,14 @@ std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, con
 #pragma omp parallel for schedule(dynamic, 1) num_threads(threads)
   for (std::ptrdiff_t k = 0; k < n; ++k) {
     if (cancelled.load()) continue;
+    if (interrupt_requested()) {
+      // Ctrl-C: hand out no more rows; the ones in progress finish and are reported.
+      announce_interrupt();
+      continue;
+    }
     const std::size_t row_index = indices[static_cast<std::size_t>(k)];
     results[static_cast<std::size_t>(k)] = evaluate_guarded(fn, rows[row_index], row_index);
-    if (!options.on_result) continue;
+    if (!options.on_result || results[static_cast<std::size_t>(k)].status == kInterruptedStatus) continue;
     std::lock_guard<std::mutex> lock(callback_mutex);
     if (cancelled.load()) continue;
     try {
@@ -67,6 +79,7 @@ std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, con
     }
   }
   if (callback_failure) std::rethrow_exception(callback_failure);
+  if (interrupt_requested()) throw Interrupted{};
   return results;
 }
 

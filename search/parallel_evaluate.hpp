@@ -25,6 +25,11 @@ struct ParallelOptions {
   ResultCallback on_result;   // optional
 };
 
+// The status of a row a Ctrl-C left unfinished (search/interrupt.hpp); never checkpointed.
+inline constexpr const char* kInterruptedStatus = "interrupted";
+
+// After SIGINT/SIGTERM (search/interrupt.hpp) no further row starts; the rows in
+// progress finish (and reach on_result), then Interrupted is thrown.
 // results[k] is the evaluation of rows[k] (called as fn(rows[k], k)).
 // An exception thrown by fn becomes {score NaN, status "error: <what>"} for that
 // row; the other rows are unaffected.

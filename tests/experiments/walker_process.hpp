@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <string>
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace walker::testing {
 
@@ -24,6 +25,26 @@ inline Outcome run_walker(const std::string& args) {
   while (size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
   const int status = pclose(p);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, out};
+}
+
+// Starts the walker binary in the background with stdout and stderr going to `log`;
+// returns its pid (the process itself, not a shell).
+inline pid_t start_walker(const std::string& args, const std::string& log) {
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    const std::string cmd = "exec " + std::string(WALKER_BINARY) + " " + args + " >" + log + " 2>&1";
+    execl("/bin/sh", "sh", "-c", cmd.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  return pid;
+}
+
+// Waits for a process from start_walker: its exit code, or 128 + the signal that killed it.
+inline int wait_walker(pid_t pid) {
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid) return -1;
+  return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
 // A new, empty folder of its own under the temp dir (mkdtemp): concurrent test runs never share one.
