@@ -2,6 +2,7 @@
 
 #include "experiments/common_options.hpp"
 #include "experiments/setup_options.hpp"
+#include "search/shard.hpp"
 
 namespace walker {
 
@@ -18,6 +19,7 @@ std::vector<OptionSpec> batch_options(const BatchRequest& d) {
        OptionSpec::flag("resume", "continue an interrupted run from its checkpoint in the output folder"),
        OptionSpec::flag("force", "start over although an interrupted run's checkpoint exists"),
        OptionSpec::flag("keep_checkpoint", "keep the checkpoint after a complete run"),
+       OptionSpec::text("shard", "", "K/N: run only the K-th of N slices of the trials into its own checkpoint (job arrays; walker merge joins them)"),
        OptionSpec::flag("no_figures", "skip the SVG figures")},
       setup_options(model_sections()));
 }
@@ -33,6 +35,13 @@ void read_batch_options(const CliArgs& args, const Args& argv, const std::string
   r.force = args.flag("force");
   if (r.run.resume && r.force) throw UsageError("--resume and --force contradict each other");
   r.keep_checkpoint = args.flag("keep_checkpoint");
+  if (args.has("shard")) {
+    try {
+      r.run.shard = parse_shard(args.text("shard"));
+    } catch (const std::invalid_argument& e) {
+      throw UsageError(std::string("--shard: ") + e.what());
+    }
+  }
   r.figures = !args.flag("no_figures");
   apply_setup_options(args, r.run.model, model_sections());
   // Whether each model setting acts is checked against the rows (reproduce, run_sweep).

@@ -17,6 +17,7 @@ const std::vector<Command>& commands() {
       {"optimize", "optimise reflex gains for a condition set (graded score, LHS + Subplex)", cmd_optimize},
       {"scaling-laws", "optimised gains against speed, fitted laws vs the thesis's scheme", cmd_scaling_laws},
       {"records", "speed, slope, turn-radius and gravity records from optimised gains", cmd_records},
+      {"merge", "join the checkpoints of a job array's shards (--shard K/N) into the run's tables", cmd_merge},
   };
   return list;
 }

@@ -30,5 +30,6 @@ int cmd_bench(const Args& args);
 int cmd_optimize(const Args& args);
 int cmd_scaling_laws(const Args& args);
 int cmd_records(const Args& args);
+int cmd_merge(const Args& args);
 
 }  // namespace walker

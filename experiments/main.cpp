@@ -7,6 +7,8 @@
 #include "experiments/commands.hpp"
 #include "experiments/resume_command.hpp"
 #include "search/interrupt.hpp"
+#include "search/invocation.hpp"
+#include "search/shard.hpp"
 
 int main(int argc, char** argv) {
   using namespace walker;
@@ -21,6 +23,9 @@ int main(int argc, char** argv) {
     const Args args(argv + 2, argv + argc);
     install_interrupt_handlers();
     set_resume_command(resume_command_line(name, args));
+    std::vector<std::string> command = {name};
+    command.insert(command.end(), args.begin(), args.end());
+    set_invocation(command);
     try {
       return c.run(args);
     } catch (const Interrupted&) {
@@ -31,6 +36,12 @@ int main(int argc, char** argv) {
                 << (resume_command().empty() ? "; this command keeps no checkpoint: run it again to start over\n"
                                              : "; resume with:\n  " + resume_command() + "\n");
       return 130;
+    } catch (const ShardDone& d) {
+      std::cout << "shard " << d.shard.text() << ": " << d.slice_rows << " of " << d.all_rows << " trials ("
+                << d.evaluated << " run now, " << d.resumed << " resumed) are in " << d.checkpoint
+                << "\nwhen every shard is done: walker merge <the " << d.shard.count
+                << " shards' checkpoints> --out DIR\n";
+      return 0;
     } catch (const UsageError& e) {
       std::cerr << "walker " << name << ": " << e.what() << "\n";
       return 2;

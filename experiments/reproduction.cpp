@@ -153,6 +153,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   }
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
+  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
   std::set<std::string> replay_ids = replay_table_ids(r.replays, all_specs, thesis_doc.at("tables"));
   if (!replay_ids.empty()) {
@@ -224,6 +225,7 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   prepare_out_dir(r.out_dir);
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/" + spec.id + ".checkpoint.jsonl";
+  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   run.progress_label = spec.id;
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
 

@@ -217,6 +217,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   ro.checkpoint_path = o.checkpoint_path;
   ro.resume = o.resume;
   ro.overwrite = true;
+  ro.shard = o.shard;
   ro.spec = {{"specs", spec_id}, {"quick", o.quick}};
   ro.identity = run_identity(*gait, setups);
   std::unique_ptr<Progress> progress;

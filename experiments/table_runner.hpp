@@ -10,6 +10,7 @@
 #include "core/gait_file.hpp"
 #include "experiments/experiment_spec.hpp"
 #include "search/checkpoint.hpp"
+#include "search/shard.hpp"
 #include "sim/trial_setup.hpp"
 
 namespace walker {
@@ -28,6 +29,9 @@ struct TableRunOptions {
   // Rows whose start phases disagree (some walk on, some fall) are run again at this many
   // phases in all (2 pi j / fragile_repeats; those already run are not repeated). 0 = never.
   int fragile_repeats = 0;
+  // Only this slice of the first job list (search/shard.hpp): the run stops with ShardDone
+  // once it is in the checkpoint (the fragile rows, which need every slice, come at the merge).
+  Shard shard;
   // The model every row runs on (readings, scales, controller, physics); rows are applied on it.
   TrialSetup model;
 };

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -27,7 +28,7 @@ std::string dump(const nlohmann::ordered_json& j) {
   return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
 }
 
-std::string header_line(const std::string& hash, const RunIdentity& identity) {
+std::string header_line(const std::string& hash, const RunIdentity& identity, const nlohmann::json& extra) {
   nlohmann::ordered_json h;
   h["checkpoint"] = kMagic;
   h["version"] = kVersion;
@@ -35,6 +36,8 @@ std::string header_line(const std::string& hash, const RunIdentity& identity) {
   nlohmann::ordered_json id = nlohmann::ordered_json::object();
   for (const auto& [part, value] : identity) id[part] = value;
   h["identity"] = id;
+  if (extra.is_object())
+    for (const auto& [k, v] : extra.items()) h[k] = nlohmann::ordered_json::parse(v.dump());
   return dump(h) + "\n";
 }
 
@@ -53,13 +56,15 @@ std::string spec_hash(const nlohmann::json& spec) {
   return fingerprint_hex(spec.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
-std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params, const Evaluation& result) {
+std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params, const Evaluation& result,
+                                   double wall_s) {
   nlohmann::ordered_json line;
   line["row_index"] = row_index;
   line["params"] = params.to_json();
   // json and ordered_json are distinct types; a text round trip converts exactly.
   line["result"] = nlohmann::ordered_json::parse(
       to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
+  if (wall_s >= 0.0) line["wall_s"] = std::round(wall_s * 1e4) / 1e4;  // 0.1 ms is plenty
   return dump(line) + "\n";
 }
 
@@ -148,29 +153,46 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
   return out;
 }
 
+nlohmann::json read_checkpoint_header(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io_error("cannot open checkpoint", path);
+  std::string line;
+  if (!std::getline(in, line) || in.eof()) throw std::runtime_error("checkpoint '" + path + "' has no complete header line");
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(line);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error("checkpoint '" + path + "' line 1: corrupt (" + e.what() + ")");
+  }
+  if (!j.is_object() || j.value("checkpoint", std::string()) != kMagic)
+    throw std::runtime_error("'" + path + "' is not a walker-search checkpoint");
+  return j;
+}
+
 std::unique_ptr<CheckpointWriter> CheckpointWriter::create(const std::string& path, const std::string& spec_hash,
-                                                           const RunIdentity& identity) {
+                                                           const RunIdentity& identity, const nlohmann::json& extra) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_APPEND | O_CLOEXEC, 0644);
   if (fd < 0) throw io_error("cannot create checkpoint", path);
   std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(path, fd));
-  w->write_line(header_line(spec_hash, identity));
+  w->write_line(header_line(spec_hash, identity, extra));
   return w;
 }
 
 std::unique_ptr<CheckpointWriter> CheckpointWriter::resume(const std::string& path, const std::string& spec_hash,
-                                                           std::uint64_t valid_bytes, const RunIdentity& identity) {
+                                                           std::uint64_t valid_bytes, const RunIdentity& identity,
+                                                           const nlohmann::json& extra) {
   const int fd = ::open(path.c_str(), O_WRONLY | O_APPEND | O_CLOEXEC);
   if (fd < 0) throw io_error("cannot open checkpoint", path);
   std::unique_ptr<CheckpointWriter> w(new CheckpointWriter(path, fd));
   if (::ftruncate(fd, static_cast<off_t>(valid_bytes)) != 0) throw io_error("cannot truncate checkpoint", path);
-  if (valid_bytes == 0) w->write_line(header_line(spec_hash, identity));
+  if (valid_bytes == 0) w->write_line(header_line(spec_hash, identity, extra));
   return w;
 }
 
 CheckpointWriter::~CheckpointWriter() { ::close(fd_); }
 
-void CheckpointWriter::append(std::size_t row_index, const ParamRow& params, const Evaluation& result) {
-  const std::string line = checkpoint_record_line(row_index, params, result);
+void CheckpointWriter::append(std::size_t row_index, const ParamRow& params, const Evaluation& result, double wall_s) {
+  const std::string line = checkpoint_record_line(row_index, params, result, wall_s);
   std::lock_guard<std::mutex> lock(mutex_);
   write_line(line);
 }

@@ -2,8 +2,10 @@
 // A JSON Lines checkpoint, so a killed sweep can resume without redoing rows.
 //
 //   {"checkpoint":"walker-search","version":2,"spec_hash":"9f3c...",
-//    "identity":{"build":"0.1.0+4bfafcc","gait":"1f2e...","jobs":"77aa...",...}}   <- header
-//   {"row_index":0,"params":{"B_ankle":0.5},"result":{"detail":..,"score":..,"status":"ok"}}
+//    "identity":{"build":"0.1.0+4bfafcc","gait":"1f2e...","jobs":"77aa...",...},
+//    "rows":156,"command":["reproduce","--quick"],"shard":"2/3"}                 <- header
+// ("rows", "command" and "shard" are informative, for walker merge; the loader ignores them)
+//   {"row_index":0,"params":{"B_ankle":0.5},"result":{"detail":..,"score":..,"status":"ok"},"wall_s":0.8}
 //   ...one line per finished row, in completion order
 //
 // Each line is written with a single write() and no user-space buffering, so a
@@ -54,22 +56,30 @@ struct CheckpointContents {
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
                                    const std::vector<ParamRow>* rows = nullptr, const RunIdentity& identity = {});
 
+// The header line of `path` as JSON (throws std::runtime_error when it has none or is not one).
+nlohmann::json read_checkpoint_header(const std::string& path);
+
 class CheckpointWriter {
  public:
-  // A new checkpoint at `path` (replacing any file there), header written.
+  // A new checkpoint at `path` (replacing any file there), header written; `extra` (an
+  // object) adds informative header fields after the identity.
   static std::unique_ptr<CheckpointWriter> create(const std::string& path, const std::string& spec_hash,
-                                                  const RunIdentity& identity = {});
+                                                  const RunIdentity& identity = {},
+                                                  const nlohmann::json& extra = nlohmann::json::object());
   // Continue the checkpoint at `path`: cut it to `valid_bytes` (from
   // load_checkpoint; drops a truncated final line so the next record starts on a
   // fresh line) and append after it. Writes the header if valid_bytes == 0.
   static std::unique_ptr<CheckpointWriter> resume(const std::string& path, const std::string& spec_hash,
-                                                  std::uint64_t valid_bytes, const RunIdentity& identity = {});
+                                                  std::uint64_t valid_bytes, const RunIdentity& identity = {},
+                                                  const nlohmann::json& extra = nlohmann::json::object());
   ~CheckpointWriter();
   CheckpointWriter(const CheckpointWriter&) = delete;
   CheckpointWriter& operator=(const CheckpointWriter&) = delete;
 
   // Appends one record line. Thread-safe. Throws std::runtime_error on I/O errors.
-  void append(std::size_t row_index, const ParamRow& params, const Evaluation& result);
+  // wall_s: how long the evaluation took (informative, for scheduling studies; < 0 = not
+  // written). It is no part of the result, which stays a pure function of the row.
+  void append(std::size_t row_index, const ParamRow& params, const Evaluation& result, double wall_s = -1.0);
 
  private:
   CheckpointWriter(std::string path, int fd) : path_(std::move(path)), fd_(fd) {}
@@ -81,6 +91,7 @@ class CheckpointWriter {
 };
 
 // One record line, '\n' included (what append() writes); exposed for tests and tools.
-std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params, const Evaluation& result);
+std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params, const Evaluation& result,
+                                   double wall_s = -1.0);
 
 }  // namespace walker

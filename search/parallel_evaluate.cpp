@@ -3,6 +3,7 @@
 #include <omp.h>
 
 #include <atomic>
+#include <chrono>
 #include <exception>
 #include <mutex>
 #include <numeric>
@@ -12,6 +13,12 @@
 #include "search/interrupt.hpp"
 
 namespace walker {
+namespace {
+// Set just before each on_result call (calls are serialised, on the reporting thread).
+thread_local double t_row_wall_s = -1.0;
+}  // namespace
+
+double current_row_wall_s() { return t_row_wall_s; }
 
 Evaluation evaluate_guarded(const EvaluateFn& fn, const ParamRow& row, std::size_t row_index) noexcept {
   // Building the error row may itself throw (bad_alloc); then there is nothing
@@ -66,11 +73,14 @@ std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, con
       continue;
     }
     const std::size_t row_index = indices[static_cast<std::size_t>(k)];
+    const auto started = std::chrono::steady_clock::now();
     results[static_cast<std::size_t>(k)] = evaluate_guarded(fn, rows[row_index], row_index);
+    const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
     if (!options.on_result || results[static_cast<std::size_t>(k)].status == kInterruptedStatus) continue;
     std::lock_guard<std::mutex> lock(callback_mutex);
     if (cancelled.load()) continue;
     try {
+      t_row_wall_s = wall_s;
       options.on_result(row_index, results[static_cast<std::size_t>(k)], ++done, indices.size());
     } catch (...) {
       // An exception must not leave an OpenMP region; stop and rethrow below.

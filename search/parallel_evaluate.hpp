@@ -41,6 +41,10 @@ std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, con
 std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, const std::vector<std::size_t>& indices,
                                           const EvaluateFn& fn, const ParallelOptions& options = {});
 
+// Inside an on_result call: the wall time of that row's evaluation in seconds (measured
+// where it ran). Informative only (checkpoint lines, scheduling studies), never a result.
+double current_row_wall_s();
+
 // fn(row, row_index), with any exception turned into an "error: ..." Evaluation.
 Evaluation evaluate_guarded(const EvaluateFn& fn, const ParamRow& row, std::size_t row_index) noexcept;
 

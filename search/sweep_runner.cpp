@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "search/checkpoint.hpp"
+#include "search/invocation.hpp"
 
 namespace walker {
 namespace {
@@ -37,6 +38,7 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
   const auto t0 = std::chrono::steady_clock::now();
   const std::string& path = options.checkpoint_path;
   if (options.resume && path.empty()) throw std::invalid_argument("resume needs a checkpoint path");
+  if (options.shard.active() && path.empty()) throw std::invalid_argument("a shard needs a checkpoint path");
 
   RunResult out;
   out.results.resize(rows.size());
@@ -46,6 +48,9 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
   if (!path.empty()) {
     const std::string hash = run_spec_hash(options.spec, rows, options.identity);
     const long long size = file_size(path);
+    // For walker merge: how many rows in all, what made them, which slice this is.
+    nlohmann::json extra = {{"rows", rows.size()}, {"command", invocation()}};
+    if (options.shard.active()) extra["shard"] = options.shard.text();
     if (options.resume && size >= 0) {
       CheckpointContents loaded = load_checkpoint(path, hash, &rows, options.identity);
       out.warnings = std::move(loaded.warnings);
@@ -55,18 +60,18 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
         have[index] = true;
         ++out.resumed;
       }
-      writer = CheckpointWriter::resume(path, hash, loaded.valid_bytes, options.identity);
+      writer = CheckpointWriter::resume(path, hash, loaded.valid_bytes, options.identity, extra);
     } else {
       if (size > 0 && !options.overwrite)
         throw std::runtime_error("checkpoint '" + path +
                                  "' already exists; resume it, allow overwriting, or choose another path");
-      writer = CheckpointWriter::create(path, hash, options.identity);
+      writer = CheckpointWriter::create(path, hash, options.identity, extra);
     }
   }
 
   std::vector<std::size_t> pending;
   for (std::size_t i = 0; i < rows.size(); ++i)
-    if (!have[i]) pending.push_back(i);
+    if (!have[i] && in_shard(i, options.shard)) pending.push_back(i);
 
   ParallelOptions popt;
   popt.threads = options.threads;
@@ -76,7 +81,7 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
     popt.on_result = [&, resumed](std::size_t index, const Evaluation& e, std::size_t done, std::size_t) {
       // Serialised by parallel_evaluate. Checkpoint first: a progress callback
       // that throws must not lose a finished row.
-      if (writer) writer->append(index, rows[index], e);
+      if (writer) writer->append(index, rows[index], e, current_row_wall_s());
       if (options.progress) options.progress(index, e, resumed + done, rows.size());
     };
   }
@@ -84,6 +89,16 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
   for (std::size_t k = 0; k < pending.size(); ++k) out.results[pending[k]] = std::move(fresh[k]);
   out.evaluated = pending.size();
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (options.shard.active()) {
+    ShardDone done;
+    done.shard = options.shard;
+    done.checkpoint = path;
+    done.evaluated = out.evaluated;
+    for (std::size_t i = 0; i < rows.size(); ++i) done.slice_rows += in_shard(i, options.shard) ? 1 : 0;
+    done.resumed = done.slice_rows - out.evaluated;
+    done.all_rows = rows.size();
+    throw done;
+  }
   return out;
 }
 

@@ -10,6 +10,7 @@
 #include "search/checkpoint.hpp"
 #include "search/evaluator.hpp"
 #include "search/parallel_evaluate.hpp"
+#include "search/shard.hpp"
 
 namespace walker {
 
@@ -32,6 +33,9 @@ struct RunOptions {
   // What the results depend on besides the spec, by part (build, gait, model, jobs...); it
   // enters the hash too, and a resume names the parts that differ (search/checkpoint.hpp).
   RunIdentity identity;
+  // Only this slice of the rows (search/shard.hpp), into checkpoint_path; run_rows then
+  // throws ShardDone instead of returning.
+  Shard shard;
   // Progress over the whole run: done counts resumed rows too, total = rows.size().
   // Same threading rules as ResultCallback (serialised, on worker threads).
   ResultCallback progress;
