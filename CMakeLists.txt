@@ -23,6 +23,11 @@ find_package(OpenMP REQUIRED COMPONENTS CXX)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(GTest REQUIRED)
 find_package(Threads REQUIRED)
+# Optional: mpirun -n N walker <command> spreads every batch over N ranks (search/distributed.hpp).
+option(WALKER_MPI "build with MPI (mpirun -n N walker ...); Debian libopenmpi-dev openmpi-bin" OFF)
+if(WALKER_MPI)
+  find_package(MPI REQUIRED COMPONENTS CXX)
+endif()
 
 # --- Build facts recorded in every result table's context block, refreshed at every build.
 add_custom_target(walker_build_info
@@ -63,6 +68,10 @@ target_link_libraries(walker_sim PUBLIC walker_core PkgConfig::ODE Threads::Thre
 walker_sources(SEARCH_SOURCES search)
 add_library(walker_search STATIC ${SEARCH_SOURCES})
 target_link_libraries(walker_search PUBLIC walker_sim NLopt::nlopt OpenMP::OpenMP_CXX)
+if(WALKER_MPI)
+  target_link_libraries(walker_search PUBLIC MPI::MPI_CXX)
+  target_compile_definitions(walker_search PUBLIC WALKER_MPI=1)
+endif()
 
 walker_sources(EXPERIMENTS_SOURCES experiments)
 # The replay viewer's page, style and script, embedded into the binary.
@@ -97,6 +106,10 @@ enable_testing()
 include(GoogleTest)
 foreach(lib core sim search experiments)
   file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/${lib}/test_*.cpp)
+  # The mpirun tests (test_mpi_*.cpp) exist only in the MPI build.
+  if(NOT WALKER_MPI)
+    list(FILTER TEST_SOURCES EXCLUDE REGEX ".*/test_mpi_[^/]*\\.cpp$")
+  endif()
   foreach(src ${TEST_SOURCES})
     get_filename_component(name ${src} NAME_WE)
     set(target ${lib}_${name})
@@ -111,6 +124,9 @@ foreach(lib core sim search experiments)
     if(lib STREQUAL "experiments")
       # CLI tests run the real binary.
       target_compile_definitions(${target} PRIVATE WALKER_BINARY="$<TARGET_FILE:walker>")
+      if(WALKER_MPI)
+        target_compile_definitions(${target} PRIVATE WALKER_MPIEXEC="${MPIEXEC_EXECUTABLE}")
+      endif()
       add_dependencies(${target} walker)
     endif()
     # Labels: "smoke" for the tests that run the walker binary (command-level runs), "unit" for

@@ -1,5 +1,7 @@
 #include "core/svg_plot.hpp"
 
+#include "core/output_rank.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -220,6 +222,7 @@ std::string render_svg_grid(const std::vector<PlotSpec>& plots, int columns, dou
 }
 
 void write_text_file(const std::string& path, const std::string& text) {
+  if (!this_process_writes()) return;  // an MPI worker rank: rank 0 writes
   std::ofstream out(path, std::ios::binary);
   if (!out) throw std::runtime_error("cannot open '" + path + "' for writing");
   out << text;

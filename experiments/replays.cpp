@@ -1,5 +1,7 @@
 #include "experiments/replays.hpp"
 
+#include "core/output_rank.hpp"
+
 #include <filesystem>
 #include <iostream>
 #include <limits>
@@ -57,7 +59,7 @@ nlohmann::ordered_json write_table_replays(const ExperimentSpec& spec, const nlo
   nlohmann::ordered_json entries = nlohmann::ordered_json::array();
   const fs::path dir = fs::path(out_dir) / "replays";
   std::error_code ec;
-  if (fs::is_directory(dir, ec))
+  if (this_process_writes() && fs::is_directory(dir, ec))
     for (const auto& f : fs::directory_iterator(dir))
       if (f.path().filename().string().rfind(spec.id + "_row", 0) == 0 && f.path().extension() == ".html") fs::remove(f.path());
   if (spec.kind == SpecKind::stand || table.at("rows").empty()) return entries;

@@ -9,6 +9,7 @@
 
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
+#include "core/output_rank.hpp"
 #include "experiments/cli_args.hpp"
 #include "experiments/fidelity_study.hpp"
 #include "experiments/records_report.hpp"
@@ -206,7 +207,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
                                   render_fidelity_section(r.out_dir) + "\n" + render_records_section(r.out_dir),
                                   r.beside_dir.empty() ? nullptr : &beside));
   out.written.push_back("REPORT.md");
-  if (!r.keep_checkpoint) fs::remove(run.checkpoint_path);
+  if (!r.keep_checkpoint && this_process_writes()) fs::remove(run.checkpoint_path);
   return out;
 }
 
@@ -253,7 +254,7 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   info["wall_time_s"] = out.run.wall_time_s;
   write_text_atomic(r.out_dir + "/" + spec.id + ".md", render_sweep_report(table, info, out.findings, figure));
   out.written.push_back(spec.id + ".md");
-  if (!r.keep_checkpoint) fs::remove(run.checkpoint_path);
+  if (!r.keep_checkpoint && this_process_writes()) fs::remove(run.checkpoint_path);
   return out;
 }
 

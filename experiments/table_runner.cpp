@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 
+#include "core/output_rank.hpp"
 #include "experiments/progress.hpp"
 #include "experiments/run_identity.hpp"
 #include "search/result_table.hpp"
@@ -281,7 +282,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
       evaluated += more.evaluated;
       resumed += more.resumed;
       warnings.insert(warnings.end(), more.warnings.begin(), more.warnings.end());
-      if (!eo.checkpoint_path.empty()) std::remove(eo.checkpoint_path.c_str());  // complete: not needed again
+      if (!eo.checkpoint_path.empty() && this_process_writes()) std::remove(eo.checkpoint_path.c_str());  // complete: not needed again
     }
   }
 

@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "search/distributed.hpp"
 #include "search/interrupt.hpp"
 
 namespace walker {
@@ -19,6 +20,7 @@ thread_local double t_row_wall_s = -1.0;
 }  // namespace
 
 double current_row_wall_s() { return t_row_wall_s; }
+void set_current_row_wall_s(double wall_s) { t_row_wall_s = wall_s; }
 
 Evaluation evaluate_guarded(const EvaluateFn& fn, const ParamRow& row, std::size_t row_index) noexcept {
   // Building the error row may itself throw (bad_alloc); then there is nothing
@@ -54,6 +56,10 @@ std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, con
     if (i >= rows.size())
       throw std::out_of_range("row index " + std::to_string(i) + " >= row count " + std::to_string(rows.size()));
   const int threads = resolve_thread_count(options.threads);
+  // Under mpirun: the same call on every rank, spread over all of them (search/distributed.hpp),
+  // unless we are inside a row already (a nested call) or inside an OpenMP loop of the caller's.
+  if (distributed_active() && !inside_distributed_row() && !omp_in_parallel())
+    return distributed_evaluate(rows, indices, fn, options);
 
   std::vector<Evaluation> results(indices.size());
   std::mutex callback_mutex;

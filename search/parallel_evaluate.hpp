@@ -44,6 +44,7 @@ std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, con
 // Inside an on_result call: the wall time of that row's evaluation in seconds (measured
 // where it ran). Informative only (checkpoint lines, scheduling studies), never a result.
 double current_row_wall_s();
+void set_current_row_wall_s(double wall_s);  // for the MPI layer, before it calls on_result
 
 // fn(row, row_index), with any exception turned into an "error: ..." Evaluation.
 Evaluation evaluate_guarded(const EvaluateFn& fn, const ParamRow& row, std::size_t row_index) noexcept;

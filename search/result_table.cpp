@@ -1,5 +1,7 @@
 #include "search/result_table.hpp"
 
+#include "core/output_rank.hpp"
+
 #include <fcntl.h>
 #include <unistd.h>
 
@@ -146,6 +148,7 @@ double get_number(const nlohmann::json& row, const std::string& key) { return ge
 // --- files
 
 void write_text_atomic(const std::string& path, const std::string& text) {
+  if (!this_process_writes()) return;  // an MPI worker rank: rank 0 writes
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   std::error_code ec;

@@ -2,11 +2,13 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <chrono>
 #include <memory>
 #include <stdexcept>
 
 #include "search/checkpoint.hpp"
+#include "search/distributed.hpp"
 #include "search/invocation.hpp"
 
 namespace walker {
@@ -44,8 +46,10 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
   out.results.resize(rows.size());
   std::vector<bool> have(rows.size(), false);
   std::unique_ptr<CheckpointWriter> writer;
+  // Under MPI only rank 0 keeps the checkpoint; the others get its results at the end.
+  const bool worker_rank = distributed_active() && process_rank() > 0;
 
-  if (!path.empty()) {
+  if (!path.empty() && !worker_rank) {
     const std::string hash = run_spec_hash(options.spec, rows, options.identity);
     const long long size = file_size(path);
     // For walker merge: how many rows in all, what made them, which slice this is.
@@ -86,8 +90,26 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
     };
   }
   std::vector<Evaluation> fresh = parallel_evaluate(rows, pending, fn, popt);
-  for (std::size_t k = 0; k < pending.size(); ++k) out.results[pending[k]] = std::move(fresh[k]);
-  out.evaluated = pending.size();
+  if (!worker_rank) {
+    for (std::size_t k = 0; k < pending.size(); ++k) out.results[pending[k]] = std::move(fresh[k]);
+    out.evaluated = pending.size();
+  }
+  if (distributed_active()) {
+    // Rank 0 holds the resumed rows too: every rank continues from the complete results.
+    std::string all;
+    if (!worker_rank) {
+      nlohmann::json j = {{"evaluated", out.evaluated}, {"resumed", out.resumed}, {"results", nlohmann::json::array()}};
+      for (const Evaluation& e : out.results) j["results"].push_back(to_json(e));
+      all = j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+    }
+    share_from_rank0(all);
+    if (worker_rank) {
+      const nlohmann::json j = nlohmann::json::parse(all);
+      out.evaluated = j.at("evaluated").get<std::size_t>();
+      out.resumed = j.at("resumed").get<std::size_t>();
+      for (std::size_t i = 0; i < rows.size(); ++i) out.results[i] = evaluation_from_json(j.at("results").at(i));
+    }
+  }
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (options.shard.active()) {
     ShardDone done;
@@ -95,7 +117,7 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
     done.checkpoint = path;
     done.evaluated = out.evaluated;
     for (std::size_t i = 0; i < rows.size(); ++i) done.slice_rows += in_shard(i, options.shard) ? 1 : 0;
-    done.resumed = done.slice_rows - out.evaluated;
+    done.resumed = done.slice_rows - std::min(done.slice_rows, out.evaluated);
     done.all_rows = rows.size();
     throw done;
   }
