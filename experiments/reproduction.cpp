@@ -155,6 +155,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
   if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.keep_checkpoints = r.keep_checkpoint;
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
   std::set<std::string> replay_ids = replay_table_ids(r.replays, all_specs, thesis_doc.at("tables"));
   if (!replay_ids.empty()) {
@@ -227,6 +228,7 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/" + spec.id + ".checkpoint.jsonl";
   if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.keep_checkpoints = r.keep_checkpoint;
   run.progress_label = spec.id;
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
 

@@ -282,7 +282,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
       evaluated += more.evaluated;
       resumed += more.resumed;
       warnings.insert(warnings.end(), more.warnings.begin(), more.warnings.end());
-      if (!eo.checkpoint_path.empty() && this_process_writes()) std::remove(eo.checkpoint_path.c_str());  // complete: not needed again
+      if (!eo.checkpoint_path.empty() && !o.keep_checkpoints && this_process_writes()) std::remove(eo.checkpoint_path.c_str());  // complete: not needed again
     }
   }
 

@@ -32,6 +32,9 @@ struct TableRunOptions {
   // Only this slice of the first job list (search/shard.hpp): the run stops with ShardDone
   // once it is in the checkpoint (the fragile rows, which need every slice, come at the merge).
   Shard shard;
+  // Keep the fragile rows' checkpoint (<checkpoint>.fragile) after a complete run, as
+  // --keep_checkpoint keeps the main one (their per-trial wall times feed scheduling studies).
+  bool keep_checkpoints = false;
   // The model every row runs on (readings, scales, controller, physics); rows are applied on it.
   TrialSetup model;
 };
