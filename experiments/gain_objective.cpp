@@ -1,5 +1,7 @@
 #include "experiments/gain_objective.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -10,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "search/distributed.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
@@ -207,8 +210,64 @@ std::vector<ParamRow> condition_product(const std::vector<std::pair<std::string,
   return rows;
 }
 
+namespace {
+
+// A TrialResult through the MPI layer and back, exactly: every double as JSON (shortest
+// round trip; NaN as null), the rest as they are. No recording (run_trials records none).
+nlohmann::json trial_to_wire(const TrialResult& r) {
+  auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
+  return {{"status", static_cast<int>(r.status)}, {"fall_cause", r.fall_cause}, {"walk_time_s", num(r.walk_time_s)},
+          {"distance_m", num(r.distance_m)}, {"mean_speed_mps", num(r.mean_speed_mps)}, {"lateral_m", num(r.lateral_m)},
+          {"heading_change_rad", num(r.heading_change_rad)}, {"turn_radius_m", num(r.turn_radius_m)},
+          {"cop_variance_N2", num(r.cop_variance_N2)}, {"tilt_roll_rms_rad", num(r.tilt_roll_rms_rad)},
+          {"tilt_pitch_rms_rad", num(r.tilt_pitch_rms_rad)}, {"tilt_roll_max_rad", num(r.tilt_roll_max_rad)},
+          {"tilt_pitch_max_rad", num(r.tilt_pitch_max_rad)}, {"energy_J", num(r.energy_J)},
+          {"steps_taken", r.steps_taken}, {"physics_steps", r.physics_steps}};
+}
+
+TrialResult trial_from_wire(const nlohmann::json& j) {
+  auto num = [&](const char* k) { return j.at(k).is_null() ? std::nan("") : j.at(k).get<double>(); };
+  TrialResult r;
+  r.status = static_cast<TrialStatus>(j.at("status").get<int>());
+  r.fall_cause = j.at("fall_cause").get<std::string>();
+  r.walk_time_s = num("walk_time_s");
+  r.distance_m = num("distance_m");
+  r.mean_speed_mps = num("mean_speed_mps");
+  r.lateral_m = num("lateral_m");
+  r.heading_change_rad = num("heading_change_rad");
+  r.turn_radius_m = num("turn_radius_m");
+  r.cop_variance_N2 = num("cop_variance_N2");
+  r.tilt_roll_rms_rad = num("tilt_roll_rms_rad");
+  r.tilt_pitch_rms_rad = num("tilt_pitch_rms_rad");
+  r.tilt_roll_max_rad = num("tilt_roll_max_rad");
+  r.tilt_pitch_max_rad = num("tilt_pitch_max_rad");
+  r.energy_J = num("energy_J");
+  r.steps_taken = j.at("steps_taken").get<int>();
+  r.physics_steps = j.at("physics_steps").get<long>();
+  return r;
+}
+
+}  // namespace
+
 std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context,
                                     int threads) {
+  if (distributed_active() && !inside_distributed_row() && !omp_in_parallel()) {
+    // Under mpirun the finalists and re-evaluations spread over the ranks like any batch.
+    std::vector<ParamRow> rows(setups.size());
+    const EvaluateFn fn = [&](const ParamRow&, std::size_t i) {
+      Evaluation e;
+      e.score = 0.0;
+      e.detail = trial_to_wire(run_trial(hoap2_model(), context.gait, setups[i]));
+      return e;
+    };
+    const std::vector<Evaluation> results = parallel_evaluate(rows, fn, ParallelOptions{threads, nullptr});
+    std::vector<TrialResult> out;
+    for (const Evaluation& e : results) {
+      if (is_error(e)) throw std::runtime_error(e.status.substr(std::min<std::size_t>(7, e.status.size())));
+      out.push_back(trial_from_wire(e.detail));
+    }
+    return out;
+  }
   std::vector<TrialResult> out(setups.size());
   std::exception_ptr failure;
   const int n = resolve_thread_count(threads);
