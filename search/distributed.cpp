@@ -242,6 +242,11 @@ void distributed_init(int* argc, char*** argv) {
     if (g_rank == 0) std::fprintf(stderr, "walker: this MPI library offers no MPI_THREAD_SERIALIZED; cannot run threaded ranks\n");
     MPI_Abort(MPI_COMM_WORLD, 1);
   }
+  // --threads 0 means "all cores", which may differ between nodes; a thread count decides
+  // whether a call is collective (inside an OpenMP team it is not), so all ranks use rank 0's.
+  int default_threads = omp_get_max_threads();
+  MPI_Bcast(&default_threads, 1, MPI_INT, 0, MPI_COMM_WORLD);
+  omp_set_num_threads(default_threads);
   if (g_rank > 0) {
     set_this_process_writes(false);
     // Rank 0 speaks for the run; a worker's own error gets its stderr back (main.cpp).

@@ -88,6 +88,19 @@ TEST(MpiRun, ThreeRanksGiveTheOpenMpRows) {
     EXPECT_EQ(entry.path().filename().string().find(".tmp."), std::string::npos) << entry.path();
 }
 
+TEST(MpiRun, OptimiseBatchesGiveTheLocalHistory) {
+  const fs::path d = walker::testing::fresh_dir("mpi_optimize");
+  const std::string args = "optimize --ankle --space B_ankle:0.001:3:log --budget 12 --search_duration_s 2 "
+                           "--final_duration_s 3 --finalists 2 --check_phases_rad 0.5,1.5 --replay none --out ";
+  ASSERT_EQ(run_walker(args + (d / "local.json").string() + " --threads 2").code, 0);
+  const Outcome o = run_mpi(3, args + (d / "mpi.json").string() + " --threads 1");
+  ASSERT_EQ(o.code, 0) << o.output;
+  std::ifstream a(d / "local.json"), b(d / "mpi.json");
+  const auto local = nlohmann::json::parse(a), mpi = nlohmann::json::parse(b);
+  for (const char* key : {"history", "finalists", "best", "reevaluation", "best_setup"})
+    EXPECT_EQ(local.at(key).dump(), mpi.at(key).dump()) << key;
+}
+
 TEST(MpiRun, KilledRankLeavesAResumableCheckpoint) {
   const fs::path ref = walker::testing::fresh_dir("mpi_ref"), d = walker::testing::fresh_dir("mpi_killed");
   ASSERT_EQ(run_walker("reproduce --quick --no_figures --out " + ref.string()).code, 0);
