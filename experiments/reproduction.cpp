@@ -9,6 +9,7 @@
 
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
+#include "core/output_rank.hpp"
 #include "experiments/cli_args.hpp"
 #include "experiments/fidelity_study.hpp"
 #include "experiments/records_report.hpp"
@@ -153,6 +154,8 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   }
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
+  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.keep_checkpoints = r.keep_checkpoint;
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
   std::set<std::string> replay_ids = replay_table_ids(r.replays, all_specs, thesis_doc.at("tables"));
   if (!replay_ids.empty()) {
@@ -205,7 +208,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
                                   render_fidelity_section(r.out_dir) + "\n" + render_records_section(r.out_dir),
                                   r.beside_dir.empty() ? nullptr : &beside));
   out.written.push_back("REPORT.md");
-  if (!r.keep_checkpoint) fs::remove(run.checkpoint_path);
+  if (!r.keep_checkpoint && this_process_writes()) fs::remove(run.checkpoint_path);
   return out;
 }
 
@@ -224,6 +227,8 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   prepare_out_dir(r.out_dir);
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/" + spec.id + ".checkpoint.jsonl";
+  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.keep_checkpoints = r.keep_checkpoint;
   run.progress_label = spec.id;
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
 
@@ -251,7 +256,7 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   info["wall_time_s"] = out.run.wall_time_s;
   write_text_atomic(r.out_dir + "/" + spec.id + ".md", render_sweep_report(table, info, out.findings, figure));
   out.written.push_back(spec.id + ".md");
-  if (!r.keep_checkpoint) fs::remove(run.checkpoint_path);
+  if (!r.keep_checkpoint && this_process_writes()) fs::remove(run.checkpoint_path);
   return out;
 }
 

@@ -25,6 +25,11 @@ struct ParallelOptions {
   ResultCallback on_result;   // optional
 };
 
+// The status of a row a Ctrl-C left unfinished (search/interrupt.hpp); never checkpointed.
+inline constexpr const char* kInterruptedStatus = "interrupted";
+
+// After SIGINT/SIGTERM (search/interrupt.hpp) no further row starts; the rows in
+// progress finish (and reach on_result), then Interrupted is thrown.
 // results[k] is the evaluation of rows[k] (called as fn(rows[k], k)).
 // An exception thrown by fn becomes {score NaN, status "error: <what>"} for that
 // row; the other rows are unaffected.
@@ -35,6 +40,11 @@ std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, con
 // evaluation of rows[indices[k]], called as fn(rows[indices[k]], indices[k]).
 std::vector<Evaluation> parallel_evaluate(const std::vector<ParamRow>& rows, const std::vector<std::size_t>& indices,
                                           const EvaluateFn& fn, const ParallelOptions& options = {});
+
+// Inside an on_result call: the wall time of that row's evaluation in seconds (measured
+// where it ran). Informative only (checkpoint lines, scheduling studies), never a result.
+double current_row_wall_s();
+void set_current_row_wall_s(double wall_s);  // for the MPI layer, before it calls on_result
 
 // fn(row, row_index), with any exception turned into an "error: ..." Evaluation.
 Evaluation evaluate_guarded(const EvaluateFn& fn, const ParamRow& row, std::size_t row_index) noexcept;
