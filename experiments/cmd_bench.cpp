@@ -28,8 +28,8 @@ double median(std::vector<double> v) {
 int cmd_bench(const Args& argv) {
   const std::vector<OptionSpec> specs = {
       OptionSpec::text("csv", default_walk_csv_path(), "the walk file (replay benchmark)"),
-      OptionSpec::number({"repeats", "1", 5, 1, 100, "runs per setting (median reported)"}),
-      OptionSpec::number({"parallel_trials", "1", 16, 2, 1000, "trials in the 1-vs-2-thread speed-up batch"}),
+      OptionSpec::whole({"repeats", "1", 5, 1, 100, "runs per setting (median reported; 1 with --quick unless given)"}),
+      OptionSpec::whole({"parallel_trials", "1", 16, 2, 1000, "trials in the 1-vs-2-thread speed-up batch"}),
       OptionSpec::flag("quick", "one repeat, short runs (a smoke test, not a measurement)"),
       OptionSpec::text("out", "", "also write the table here (JSON)")};
   const CliArgs args(argv, specs);
@@ -38,9 +38,11 @@ int cmd_bench(const Args& argv) {
                           "and servos included) for several stepper/dt settings side by side.",
                           specs))
     return 0;
+  if (!args.text("out").empty()) require_writable_parent(args.text("out"), "--out");
   const Trajectory walk = trajectory_from_csv(WalkCsv::read(args.text("csv")));
   const bool quick = args.flag("quick");
-  const int repeats = quick ? 1 : static_cast<int>(args.number("repeats"));
+  // --quick means one repeat, unless --repeats says otherwise.
+  const int repeats = quick && !args.has("repeats") ? 1 : args.integer("repeats");
   struct Setting {
     Stepper stepper;
     int iterations;
@@ -93,7 +95,7 @@ int cmd_bench(const Args& argv) {
               tr.walk_time_s / trial_wall);
 
   // Parallel speed-up: the same batch of trials on 1 and 2 threads, results compared bit for bit.
-  const int n_par = quick ? 2 : static_cast<int>(args.number("parallel_trials"));
+  const int n_par = quick && !args.has("parallel_trials") ? 2 : args.integer("parallel_trials");
   std::vector<ParamRow> prow;
   for (int i = 0; i < n_par; ++i) prow.push_back(ParamRow{{{"start_phase_rad", 0.39 * i}}});
   TrialSetup ps = ts;

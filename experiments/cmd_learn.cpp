@@ -27,12 +27,15 @@ int cmd_learn(const Args& argv) {
   const std::string csv_path = args.text("csv");
   if (!std::filesystem::exists(csv_path)) throw UsageError("--csv: no such file '" + csv_path + "'");
   std::string gait_path = args.text("from_gait");
+  // Both outputs checked before the learning, which takes a while.
+  if (gait_path.empty()) require_writable_parent(args.text("out"), "--out");
+  if (!args.text("figures").empty()) require_out_folder(args.text("figures"), "--figures");
   if (gait_path.empty()) {
     gait_path = args.text("out");
     if (const int rc = run_learn(csv_path, gait_path, std::cerr); rc != 0) return rc;
   }
   if (!args.text("figures").empty()) {
-    std::filesystem::create_directories(args.text("figures"));
+    make_out_folder(args.text("figures"), "--figures");
     write_gait_figures(read_gait_file(gait_path), WalkCsv::read(csv_path), args.text("figures"));
     std::cout << "wrote figures to " << args.text("figures") << "\n";
   }

@@ -66,7 +66,10 @@ void read_config(const std::string& path, Settings& s) {
   if (cfg.child("condition").has("duration_s"))
     cfg.child("condition").fail("duration_s", "set search_duration_s and final_duration_s instead");
   s.base = read_trial_setup(cfg, s.base);
+  // Optional keys are declared, so that an unknown key's message lists them all.
+  cfg.allow({"space"});
   ConfigReader lists = cfg.child("conditions");
+  lists.allow(condition_lists());
   for (const auto& name : condition_lists()) {
     const Setting& p = condition_spec(name);
     if (!lists.has(name)) continue;
@@ -261,6 +264,7 @@ int cmd_optimize(const Args& argv) {
     replay = (o.size() > 5 && o.compare(o.size() - 5, 5, ".json") == 0 ? o.substr(0, o.size() - 5) : o) + "_replay.html";
   }
   if (replay == "none") replay.clear();
+  if (!replay.empty()) require_writable_parent(replay, "--replay");
   if (!replay.empty()) {
     try {
       load_three_js(args.text("three_js"));  // before the search, not after it

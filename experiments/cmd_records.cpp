@@ -284,13 +284,13 @@ int cmd_records(const Args& argv) {
       OptionSpec::text("out", "results", "results folder: <out>/records.json"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
       OptionSpec::text("only", "", "comma-separated record ids (highest_speed, steepest_slope, lowest_gravity, tightest_turn)"),
-      OptionSpec::number({"budget", "1", static_cast<double>(d.budget), 1, 100000, "evaluations per level (x2 for the turn)"}),
-      OptionSpec::number({"seed", "1", static_cast<double>(d.seed), 0, 2147483647, "optimiser seed"}),
-      OptionSpec::number({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
-      OptionSpec::number({"patience", "1", static_cast<double>(d.patience), 1, 20, "failing levels in a row before a ladder stops"}),
+      OptionSpec::whole({"budget", "1", static_cast<double>(d.budget), 1, 100000, "evaluations per level (x2 for the turn)"}),
+      OptionSpec::whole({"seed", "1", static_cast<double>(d.seed), 0, 2147483647, "optimiser seed"}),
+      OptionSpec::whole({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
+      OptionSpec::whole({"patience", "1", static_cast<double>(d.patience), 1, 20, "failing levels in a row before a ladder stops"}),
       OptionSpec::number({"search_duration_s", "s", d.search_duration_s, 0.1, 3600, "trial length during the search"}),
       OptionSpec::number({"final_duration_s", "s", d.final_duration_s, 0.1, 3600, "trial length of finalists and checks"}),
-      OptionSpec::number({"finalists", "1", static_cast<double>(d.finalists), 1, 100, "best distinct points re-run at final length"}),
+      OptionSpec::whole({"finalists", "1", static_cast<double>(d.finalists), 1, 100, "best distinct points re-run at final length"}),
       OptionSpec::number({"min_progress_mps", "m/s", d.min_progress_mps, 0, 1, "least forward distance per second of a passing walk"}),
       OptionSpec::text("check_phases_rad", "0.5,1.5,2.5,3.5,4.5", "start phases of the re-evaluation [rad]"),
       OptionSpec::flag("quick", "smoke version: budget 6, 2 levels per ladder, 3 s / 4 s trials, 2 check phases, no progress minimum"),
@@ -318,6 +318,8 @@ int cmd_records(const Args& argv) {
           specs))
     return 0;
 
+  const std::string out = args.text("out");
+  require_out_folder(out, "--out");  // before the ladders, not after them
   Settings st;
   st.quick = args.flag("quick");
   if (st.quick) {
@@ -349,11 +351,9 @@ int cmd_records(const Args& argv) {
   TrialSetup model;
   apply_setup_options(args, model, model_sections());
   std::vector<RecordDef> defs = record_defs(st, model);
-  if (!args.text("only").empty()) {
+  if (args.has("only")) {
     std::vector<RecordDef> chosen;
-    std::string item;
-    std::stringstream ss(args.text("only"));
-    while (std::getline(ss, item, ',')) {
+    for (const std::string& item : split_only_ids(args.text("only"))) {
       auto it = std::find_if(defs.begin(), defs.end(), [&](const RecordDef& r) { return r.id == item; });
       if (it == defs.end()) throw UsageError("--only: unknown record '" + item + "'");
       chosen.push_back(*it);
@@ -438,8 +438,9 @@ int cmd_records(const Args& argv) {
     recs.push_back(record_json(defs[i], runs[i]));
     for (const Level& L : runs[i].levels) evaluations += L.outcome.optimization.evaluations, trials += L.outcome.trials_run;
   }
-  const std::string out = args.text("out");
+  make_out_folder(out, "--out");
   if (replays) {
+    std::filesystem::create_directory(out + "/replays");  // inside the output folder, which exists
     // The record's final trial, replayed (the kernel is deterministic: the same trial).
     for (std::size_t i = 0; i < defs.size(); ++i) {
       const Level* best = nullptr;
@@ -455,7 +456,6 @@ int cmd_records(const Args& argv) {
   }
   table["records"] = recs;
   table["timing"] = {{"wall_time_s", wall}, {"evaluations", evaluations}, {"trials", trials}, {"threads", threads}};
-  std::filesystem::create_directories(out);
   write_result_table(out + "/records.json", table);
 
   for (const auto& r : recs) {

@@ -1,6 +1,5 @@
 // walker reproduce: every thesis table, side by side with the thesis's numbers.
 #include <iostream>
-#include <sstream>
 
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
@@ -10,23 +9,6 @@
 #include "experiments/reproduction.hpp"
 
 namespace walker {
-
-namespace {
-
-// "a,b" -> {"a", "b"}; an empty item is an error.
-std::vector<std::string> split_ids(const std::string& s) {
-  std::vector<std::string> out;
-  std::stringstream ss(s);
-  std::string id;
-  while (std::getline(ss, id, ',')) {
-    if (id.empty()) throw UsageError("--only: an empty table id in '" + s + "'");
-    out.push_back(id);
-  }
-  if (!s.empty() && s.back() == ',') throw UsageError("--only: an empty table id in '" + s + "'");
-  return out;
-}
-
-}  // namespace
 
 int cmd_reproduce(const Args& argv) {
   const ReproduceRequest d;
@@ -60,8 +42,7 @@ int cmd_reproduce(const Args& argv) {
   r.specs_dir = args.text("specs");
   r.beside_dir = args.text("beside");
   if (args.has("only")) {
-    r.only = split_ids(args.text("only"));
-    if (r.only.empty()) throw UsageError("--only: no table id given");
+    r.only = split_only_ids(args.text("only"));
   }
   if (args.flag("list")) {
     const std::vector<std::string> ids = thesis_table_ids(load_json_file(resolve_data_path(r.tables_path)));

@@ -439,10 +439,10 @@ int cmd_scaling_laws(const Args& argv) {
   std::vector<OptionSpec> specs = {
       OptionSpec::text("out", "results", "results folder: <out>/scaling_laws.json, <out>/figures/scaling_laws.svg"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
-      OptionSpec::number({"budget", "1", static_cast<double>(d.budget), 1, 100000, "evaluations per optimisation"}),
-      OptionSpec::number({"seeds", "1", static_cast<double>(d.seeds), 1, 6, "optimisations per speed (seeds seed, seed+1, ...)"}),
-      OptionSpec::number({"seed", "1", static_cast<double>(d.first_seed), 0, 2147483647, "first seed"}),
-      OptionSpec::number({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
+      OptionSpec::whole({"budget", "1", static_cast<double>(d.budget), 1, 100000, "evaluations per optimisation"}),
+      OptionSpec::whole({"seeds", "1", static_cast<double>(d.seeds), 1, 6, "optimisations per speed (seeds seed, seed+1, ...)"}),
+      OptionSpec::whole({"seed", "1", static_cast<double>(d.first_seed), 0, 2147483647, "first seed"}),
+      OptionSpec::whole({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
       OptionSpec::number({"speed_min", "1", d.speed_min, 0.1, 5, "first speed of the grid"}),
       OptionSpec::number({"speed_max", "1", d.speed_max, 0.1, 5, "last speed of the grid"}),
       OptionSpec::number({"speed_step", "1", d.speed_step, 0.001, 1, "grid step"}),
@@ -450,7 +450,7 @@ int cmd_scaling_laws(const Args& argv) {
       OptionSpec::text("heldout", "1.125,1.275,1.425", "held-out speeds (law vs optimised there)"),
       OptionSpec::number({"search_duration_s", "s", d.search_duration_s, 0.1, 3600, "trial length during the search"}),
       OptionSpec::number({"final_duration_s", "s", d.final_duration_s, 0.1, 3600, "trial length of finalists, checks and laws"}),
-      OptionSpec::number({"finalists", "1", static_cast<double>(d.finalists), 1, 100, "best distinct points re-run at final length"}),
+      OptionSpec::whole({"finalists", "1", static_cast<double>(d.finalists), 1, 100, "best distinct points re-run at final length"}),
       OptionSpec::text("search_phases_rad", "0,3.14159", "start phases the search scores (mean) [rad]"),
       OptionSpec::text("check_phases_rad", "0.5,1.5,2.5,3.5,4.5", "start phases of the re-evaluations [rad]"),
       OptionSpec::flag("quick", "smoke version: budget 6, speeds 1.0 and 1.1, 2 seeds, 3 s / 4 s trials, one search phase, held-out 1.05"),
@@ -474,6 +474,8 @@ int cmd_scaling_laws(const Args& argv) {
           specs))
     return 0;
 
+  const std::string out = args.text("out");
+  require_out_folder(out, "--out");  // before the optimisations, not after them
   Settings st;
   auto list = [&](const char* name) {
     try {
@@ -736,11 +738,10 @@ int cmd_scaling_laws(const Args& argv) {
   timing["threads"] = threads;
   table["timing"] = timing;
 
-  const std::string out = args.text("out");
-  std::filesystem::create_directories(out);
+  make_out_folder(out, "--out");
   write_result_table(out + "/scaling_laws.json", table);
   if (!args.flag("no_figure")) {
-    std::filesystem::create_directories(out + "/figures");
+    std::filesystem::create_directory(out + "/figures");  // inside the output folder, which exists
     std::vector<std::pair<double, double>> thesis_walk;
     for (const FixedGains& f : fixed)
       if (f.label == "thesis_scheme" && std::find(grid.begin(), grid.end(), f.speed) != grid.end())

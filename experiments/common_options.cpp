@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 
 namespace walker {
@@ -27,6 +28,43 @@ void require_writable_parent(const std::string& path, const std::string& option)
   if (fs::is_directory(p, ec)) throw UsageError(option + ": '" + path + "' is a folder, not a file");
   if (!fs::is_directory(parent, ec)) throw UsageError(option + ": folder '" + parent.string() + "' does not exist");
   if (::access(parent.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + parent.string() + "' is not writable");
+}
+
+std::vector<std::string> split_only_ids(const std::string& list) {
+  std::vector<std::string> ids;
+  std::size_t begin = 0;
+  while (true) {
+    const std::size_t comma = list.find(',', begin);
+    const std::string id = list.substr(begin, comma == std::string::npos ? std::string::npos : comma - begin);
+    if (id.empty()) throw UsageError("--only: an empty id in '" + list + "'");
+    if (std::find(ids.begin(), ids.end(), id) != ids.end()) throw UsageError("--only: '" + id + "' given twice");
+    ids.push_back(id);
+    if (comma == std::string::npos) return ids;
+    begin = comma + 1;
+  }
+}
+
+void require_out_folder(const std::string& dir, const std::string& option) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) throw UsageError(option + ": empty path");
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) {
+    if (::access(dir.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + dir + "' is not writable");
+    return;
+  }
+  if (fs::exists(dir, ec)) throw UsageError(option + ": '" + dir + "' exists and is not a folder");
+  const fs::path p(dir);
+  const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
+  if (!fs::is_directory(parent, ec)) throw UsageError(option + ": folder '" + parent.string() + "' does not exist");
+  if (::access(parent.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + parent.string() + "' is not writable");
+}
+
+const std::string& make_out_folder(const std::string& dir, const std::string& option) {
+  require_out_folder(dir, option);
+  std::error_code ec;
+  std::filesystem::create_directory(dir, ec);
+  if (ec) throw UsageError(option + ": cannot create folder '" + dir + "': " + ec.message());
+  return dir;
 }
 
 }  // namespace walker

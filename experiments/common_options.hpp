@@ -18,4 +18,17 @@ std::vector<OptionSpec> concat(std::vector<OptionSpec> a, const std::vector<Opti
 // option), never a folder created somewhere. Checked before any work.
 void require_writable_parent(const std::string& path, const std::string& option);
 
+// `--only a,b`: the ids in order; an empty id ("", "a,,b", "a,"), or an id given twice, is a
+// UsageError naming --only.
+std::vector<std::string> split_only_ids(const std::string& list);
+
+// A command's own output folder (`--out DIR`): it may be missing, but then its parent must
+// exist; it must not be a file; it must be writable. Creates nothing: call it before any work,
+// and make_out_folder() when there is something to write. Throws UsageError naming the option.
+void require_out_folder(const std::string& dir, const std::string& option);
+
+// Creates the output folder checked by require_out_folder (only the folder itself, never its
+// parents) and returns dir.
+const std::string& make_out_folder(const std::string& dir, const std::string& option);
+
 }  // namespace walker

@@ -57,6 +57,8 @@ double checked_value(ConfigReader& row, const std::string& key, const nlohmann::
 
 ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::string& file) {
   ConfigReader cfg(doc, file);
+  // The optional sections, declared up front so that an unknown key's message lists them too.
+  cfg.allow({"thesis", "sweep", "findings"});
   ExperimentSpec s;
   s.path = file;
   s.source = cfg.node();

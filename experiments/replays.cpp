@@ -78,6 +78,7 @@ nlohmann::ordered_json write_table_replays(const ExperimentSpec& spec, const nlo
   const std::string why = spec.kind == SpecKind::best_frequency ? "the first row, at our best speed" : "the thesis's best row";
   const std::string label = trow.value("label", "");
   const std::string title = spec.id + " row " + std::to_string(row) + (label.empty() ? "" : " (" + label + ")") + ": " + why;
+  fs::create_directory(dir);  // inside out_dir, which exists
   const TrialResult r = write_trial_replay((dir / name).string(), title, setup, gait, kReplayHz, three_js_path);
   nlohmann::ordered_json e;
   e["row"] = row;

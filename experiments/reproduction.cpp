@@ -10,6 +10,7 @@
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
 #include "experiments/cli_args.hpp"
+#include "experiments/common_options.hpp"
 #include "experiments/fidelity_study.hpp"
 #include "experiments/records_report.hpp"
 #include "experiments/report.hpp"
@@ -50,20 +51,6 @@ void check_checkpoint_policy(const std::string& path, bool resume, bool force) {
 
 namespace {
 
-// An output folder: created when missing, but only inside an existing parent; a mistyped path
-// is an error, never a new folder somewhere.
-void prepare_out_dir(const std::string& out) {
-  std::error_code ec;
-  if (fs::is_directory(out, ec)) {
-    if (::access(out.c_str(), W_OK) != 0) throw UsageError("--out: folder '" + out + "' is not writable");
-    return;
-  }
-  if (fs::exists(out, ec)) throw UsageError("--out: '" + out + "' exists and is not a folder");
-  const fs::path parent = fs::path(out).has_parent_path() ? fs::path(out).parent_path() : fs::path(".");
-  if (!fs::is_directory(parent, ec)) throw UsageError("--out: folder '" + parent.string() + "' does not exist");
-  fs::create_directory(out);
-}
-
 // A result table written earlier, checked enough for the report to use it.
 nlohmann::ordered_json read_table(const std::string& path) {
   nlohmann::ordered_json t;
@@ -74,10 +61,47 @@ nlohmann::ordered_json read_table(const std::string& path) {
   }
   if (!t.is_object() || !t.contains("rows") || !t["rows"].is_array() || !t.contains("id"))
     throw ConfigError(path, "", "not a result table (no id or rows); remove it or rerun its table");
-  for (const auto& r : t["rows"])
+  // What the report and its figures read with operator[] must be there, with its type.
+  auto need = [&](const nlohmann::ordered_json& obj, const std::string& at, const char* key, bool object) {
+    if (!obj.contains(key) || (object && !obj[key].is_object()))
+      throw ConfigError(path, at.empty() ? key : at + "." + key,
+                        std::string(object ? "missing or not an object" : "missing") +
+                            " (not a table of this workbench); remove it or rerun its table");
+  };
+  need(t, "", "section", false);
+  need(t, "", "agreement", true);
+  if (!t.contains("assumptions") || !t["assumptions"].is_array())
+    throw ConfigError(path, "assumptions", "missing or not a list; remove it or rerun its table");
+  for (std::size_t i = 0; i < t["rows"].size(); ++i) {
+    const auto& r = t["rows"][i];
+    const std::string at = "rows[" + std::to_string(i) + "]";
     if (!r.is_object() || !r.contains("compare") || !r.contains("label"))
-      throw ConfigError(path, "rows", "a row without compare/label: a table of an older workbench; rerun it");
+      throw ConfigError(path, at, "a row without compare/label: a table of an older workbench; rerun it");
+    need(r, at, "compare", true);
+    need(r, at, "values", true);
+    need(r, at, "row", false);
+    need(r["compare"], at + ".compare", "thesis", false);
+    need(r["compare"], at + ".compare", "ours", false);
+  }
   return t;
+}
+
+// A table of an earlier run, tried on the findings and the report before any trial: a wrong
+// value type would otherwise surface as a bare json error after the run, naming no file.
+void check_earlier_table(const std::string& path, const nlohmann::ordered_json& table,
+                         const std::vector<ExperimentSpec>& specs, const std::vector<std::string>& order) {
+  try {
+    const TablesById one = {{table["id"].get<std::string>(), table}};
+    const std::vector<Finding> findings = check_findings(specs, one);
+    nlohmann::ordered_json info = {{"context", {{"physics", nlohmann::ordered_json::object()}}},
+                                   {"jobs", 0}, {"evaluated", 0}, {"resumed", 0}, {"wall_time_s", 0}};
+    render_report(one, order, info, findings, {});
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ConfigError(path, "", std::string("an earlier result table the report cannot read (") + e.what() +
+                                    "); remove it or rerun its table");
+  }
 }
 
 // The model settings a run set explicitly, for reports ("physics webots, ankle_c body").
@@ -132,12 +156,15 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   require_model_acts(chosen, r.run.model);
   const auto gait = load_gait(r.gait_path);
 
-  prepare_out_dir(r.out_dir);
+  require_out_folder(r.out_dir, "--out");
   // The tables of earlier runs that the report will use, read now so a broken one stops us first.
   TablesById earlier;
   for (const auto& id : order) {
     const std::string path = r.out_dir + "/" + id + ".json";
-    if (std::find(selected.begin(), selected.end(), id) == selected.end() && fs::exists(path)) earlier[id] = read_table(path);
+    if (std::find(selected.begin(), selected.end(), id) == selected.end() && fs::exists(path)) {
+      earlier[id] = read_table(path);
+      check_earlier_table(path, earlier[id], all_specs, order);
+    }
   }
   BesideTables beside;
   if (!r.beside_dir.empty()) {
@@ -145,7 +172,10 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     if (!fs::is_directory(r.beside_dir, bec)) throw UsageError("--beside: no folder '" + r.beside_dir + "'");
     for (const auto& id : order) {
       const std::string path = r.beside_dir + "/" + id + ".json";
-      if (fs::exists(path)) beside.tables[id] = read_table(path);
+      if (fs::exists(path)) {
+        beside.tables[id] = read_table(path);
+        check_earlier_table(path, beside.tables[id], all_specs, order);
+      }
     }
     if (beside.tables.empty()) throw UsageError("--beside: no result table in '" + r.beside_dir + "'");
     beside.label = beside.tables.begin()->second.value("model", r.beside_dir) + " (" + r.beside_dir + ")";
@@ -165,6 +195,8 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     }
   }
 
+  // Everything is checked: only now may the folder appear.
+  make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = chosen;
   out.run = run_tables(chosen, thesis_doc.at("tables"), gait, run);
@@ -184,7 +216,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   out.findings = check_findings(all_specs, all);
   std::vector<std::string> figures;
   if (r.figures) {
-    fs::create_directories(r.out_dir + "/figures");
+    fs::create_directory(r.out_dir + "/figures");  // inside the output folder, which exists
     figures = write_report_figures(all, r.out_dir + "/figures");
     for (const auto& f : write_trajectory_figures(gait, run.model, r.out_dir + "/figures", run.quick ? 3.0 : 12.0))
       figures.push_back(f);
@@ -221,12 +253,13 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   }
   require_model_acts({spec}, r.run.model);
   const auto gait = load_gait(r.gait_path);
-  prepare_out_dir(r.out_dir);
+  require_out_folder(r.out_dir, "--out");
   TableRunOptions run = r.run;
   run.checkpoint_path = r.out_dir + "/" + spec.id + ".checkpoint.jsonl";
   run.progress_label = spec.id;
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
 
+  make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = {spec};
   out.run = run_tables(out.specs, thesis_tables, gait, run);

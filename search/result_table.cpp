@@ -148,9 +148,10 @@ double get_number(const nlohmann::json& row, const std::string& key) { return ge
 void write_text_atomic(const std::string& path, const std::string& text) {
   const fs::path target(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
+  // Never a folder made here: a mistyped path must not create one somewhere (the commands
+  // create their own output folder, and only inside an existing parent).
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) fail_write(path, "cannot create directory " + dir.string() + ": " + ec.message());
+  if (!fs::is_directory(dir, ec)) fail_write(path, "folder '" + dir.string() + "' does not exist");
 
   // The temporary lives in the target's directory, so rename() stays on one file
   // system and is atomic. The counter keeps two threads of one process apart.

@@ -1,5 +1,6 @@
 #include "search/result_table.hpp"
 
+#include <grp.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -145,7 +146,7 @@ TEST_F(TableFiles, ContextComesFirstAndHasEveryField) {
   ordered_json table = new_result_table(ctx);
   table["rows"] = ordered_json::array();
   table["aaa_sorts_first"] = 1;  // would come before "context" in a sorted json
-  const std::string path = (dir / "sub" / "table.json").string();  // parent created on demand
+  const std::string path = (dir / "table.json").string();
   write_result_table(path, table);
 
   EXPECT_EQ(slurp(path).rfind("{\n  \"context\": {\n    \"program\": \"walker\",", 0), 0u) << slurp(path);
@@ -254,18 +255,46 @@ TEST_F(TableFiles, FailedRenameThrowsAndRemovesTheTemporary) {
   EXPECT_EQ(listing(), std::vector<std::string>{"table.json"});
 }
 
+// Permissions do not stop root, so the write is tried in a child that drops to nobody
+// (uid/gid 65534) first; as another user the child keeps its ids. Exit codes: 0 passed,
+// 1 no exception, 2 the message does not name the path, 3 could not drop root, 4 the folder
+// is still writable.
 TEST_F(TableFiles, UnwritableDirectoryThrowsAndKeepsTheOldFile) {
   const std::string path = (dir / "table.json").string();
   write_text_atomic(path, "old\n");
   ::chmod(dir.c_str(), 0555);
-  if (::access(dir.c_str(), W_OK) == 0) GTEST_SKIP() << "running as root: permissions do not stop writes";
-  try {
-    write_text_atomic(path, "new\n");
-    ADD_FAILURE() << "expected std::runtime_error";
-  } catch (const std::runtime_error& e) {
-    EXPECT_TRUE(contains(e.what(), path)) << e.what();
+  const pid_t child = ::fork();
+  ASSERT_GE(child, 0);
+  if (child == 0) {
+    if (::geteuid() == 0 && (::setgroups(0, nullptr) != 0 || ::setgid(65534) != 0 || ::setuid(65534) != 0)) ::_exit(3);
+    if (::access(dir.c_str(), W_OK) == 0) ::_exit(4);
+    try {
+      write_text_atomic(path, "new\n");
+    } catch (const std::runtime_error& e) {
+      ::_exit(contains(e.what(), path) ? 0 : 2);
+    }
+    ::_exit(1);
   }
+  int status = 0;
+  ASSERT_EQ(::waitpid(child, &status, 0), child);
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0) << "1: no exception, 2: message without the path, 3: cannot drop root to "
+                                       "uid/gid 65534, 4: the folder stayed writable";
   EXPECT_EQ(slurp(path), "old\n");
+  EXPECT_EQ(listing(), std::vector<std::string>{"table.json"});
+}
+
+TEST_F(TableFiles, MissingParentFolderThrowsNamingItAndCreatesNothing) {
+  const fs::path parent = dir / "missing" / "deeper";
+  try {
+    write_text_atomic((parent / "table.json").string(), "x");
+    FAIL() << "expected std::runtime_error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_TRUE(contains(e.what(), parent.string())) << e.what();
+    EXPECT_TRUE(contains(e.what(), "does not exist")) << e.what();
+  }
+  EXPECT_FALSE(fs::exists(dir / "missing"));
+  EXPECT_TRUE(listing().empty());
 }
 
 TEST_F(TableFiles, ParentThatIsAFileThrowsNamingThePath) {
