@@ -41,6 +41,32 @@ double number_in(const nlohmann::json& detail, const std::string& key) {
   return it != detail.end() && it->is_number() ? it->get<double>() : kNaN;
 }
 
+// The detail fields the tables read from a job's result; a checkpoint record without one of
+// them would leave a hole in its row (e.g. no walk time).
+std::vector<std::string> detail_keys(bool stand) {
+  std::vector<std::string> keys;
+  if (stand) {
+    keys = {"sum_force_N", "weight_N", "com_z_m"};
+    for (int k = 0; k < 8; ++k) keys.push_back("S" + std::to_string(k));
+    return keys;
+  }
+  const ojson fields = to_json(TrialResult{});  // named: items() of a temporary would dangle
+  for (const auto& [key, v] : fields.items())
+    if (key.size() < 7 || key.compare(key.size() - 7, 7, "_status") != 0) keys.push_back(key);
+  return keys;
+}
+
+// Refuses a resumed record of jobs[k] that lacks a detail field (load_checkpoint names the line).
+RecordCheck record_check(const std::vector<Job>& jobs) {
+  return [&jobs, trial = detail_keys(false), stand = detail_keys(true)](std::size_t k, const Evaluation& e) {
+    if (is_error(e) || k >= jobs.size()) return;
+    if (!e.detail.is_object()) throw std::runtime_error("row " + std::to_string(k) + ": the result has no detail object");
+    for (const std::string& key : jobs[k].stand ? stand : trial)
+      if (!e.detail.contains(key))
+        throw std::runtime_error("row " + std::to_string(k) + ": the result lacks \"" + key + "\"");
+  };
+}
+
 std::vector<double> quick_grid(const std::vector<double>& g) {
   if (g.size() <= 3) return g;
   return {g.front(), g[g.size() / 2], g.back()};
@@ -219,6 +245,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   ro.overwrite = true;
   ro.spec = {{"specs", spec_id}, {"quick", o.quick}};
   ro.identity = run_identity(*gait, setups);
+  ro.check_record = record_check(jobs);
   std::unique_ptr<Progress> progress;
   if (o.show_progress) {
     progress = std::make_unique<Progress>(o.progress_label, jobs.size());
@@ -270,6 +297,7 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
       RunOptions eo = ro;
       eo.checkpoint_path = o.checkpoint_path.empty() ? "" : o.checkpoint_path + ".fragile";
       eo.identity = run_identity(*gait, extra_setups);
+      eo.check_record = record_check(extra);
       eo.progress = nullptr;
       const EvaluateFn efn = [&](const ParamRow&, std::size_t k) { return evaluate(extra[k], model, gait); };
       const RunResult more = run_rows(extra_rows, efn, eo);

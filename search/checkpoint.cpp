@@ -64,7 +64,8 @@ std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params
 }
 
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
-                                   const std::vector<ParamRow>* rows, const RunIdentity& identity) {
+                                   const std::vector<ParamRow>* rows, const RunIdentity& identity,
+                                   const RecordCheck& check) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw io_error("cannot open checkpoint", path);
   std::ostringstream buf;
@@ -125,8 +126,14 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
     std::size_t index;
     Evaluation e;
     try {
+      if (!j.is_object()) throw std::runtime_error("a record must be an object");
+      // get<size_t>() would turn -1 into 18446744073709551615.
+      if (!j.at("row_index").is_number_unsigned())
+        throw std::runtime_error("row_index " + j.at("row_index").dump() + " is not a row index (a whole number >= 0)");
       index = j.at("row_index").get<std::size_t>();
+      if (!j.contains("params")) throw std::runtime_error("the record has no \"params\"");
       e = evaluation_from_json(j.at("result"));
+      if (check) check(index, e);
       if (rows) {
         if (index >= rows->size())
           throw std::runtime_error("row_index " + std::to_string(index) + " is beyond this run's " +

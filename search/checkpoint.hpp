@@ -17,6 +17,7 @@
 // One process per checkpoint file: nothing locks the file against a second writer.
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -38,6 +39,10 @@ std::string spec_hash(const nlohmann::json& spec);
 // naming the parts that differ.
 using RunIdentity = std::map<std::string, std::string>;
 
+// A caller's check of one loaded record (e.g. that the detail has every field its rows need);
+// throws std::runtime_error saying what is wrong, and load_checkpoint adds the file and line.
+using RecordCheck = std::function<void(std::size_t row_index, const Evaluation& result)>;
+
 struct CheckpointContents {
   std::map<std::size_t, Evaluation> finished;  // by row index
   std::vector<std::string> warnings;           // e.g. the truncated last line
@@ -47,12 +52,15 @@ struct CheckpointContents {
 // Reads `path`. Throws std::runtime_error when
 //  - the header's identity differs from `identity` (the message names each differing part), or
 //  - the header's spec hash differs from `expected_hash` (a different spec), or
-//  - a complete line is not a valid record (corruption, not a kill), or
+//  - a complete line is not a valid record (corruption, not a kill): a field missing, a
+//    row_index that is not a whole number >= 0, or a record `check` refuses, or
 //  - `rows` is given and a record's params differ from rows[row_index].
+// Each of these messages names the file and the line.
 // A file without any complete line (e.g. killed while writing the header) loads
 // as empty. If a row index appears twice, the first record wins (with a warning).
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
-                                   const std::vector<ParamRow>* rows = nullptr, const RunIdentity& identity = {});
+                                   const std::vector<ParamRow>* rows = nullptr, const RunIdentity& identity = {},
+                                   const RecordCheck& check = {});
 
 class CheckpointWriter {
  public:

@@ -45,7 +45,7 @@ inline Evaluation evaluation_from_json(const nlohmann::json& j) {
   Evaluation e;
   e.score = get_number(j, "score");
   e.status = j.at("status").get<std::string>();
-  e.detail = j.value("detail", nlohmann::json());
+  e.detail = j.at("detail");  // to_json always writes it (null when empty)
   return e;
 }
 

@@ -47,7 +47,7 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
     const std::string hash = run_spec_hash(options.spec, rows, options.identity);
     const long long size = file_size(path);
     if (options.resume && size >= 0) {
-      CheckpointContents loaded = load_checkpoint(path, hash, &rows, options.identity);
+      CheckpointContents loaded = load_checkpoint(path, hash, &rows, options.identity, options.check_record);
       out.warnings = std::move(loaded.warnings);
       for (auto& [index, e] : loaded.finished) {
         if (options.redo_errors && is_error(e)) continue;

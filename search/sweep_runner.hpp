@@ -32,6 +32,9 @@ struct RunOptions {
   // What the results depend on besides the spec, by part (build, gait, model, jobs...); it
   // enters the hash too, and a resume names the parts that differ (search/checkpoint.hpp).
   RunIdentity identity;
+  // With resume: checks each record read from the checkpoint (load_checkpoint's RecordCheck);
+  // a record it refuses stops the run, naming the file and line.
+  RecordCheck check_record;
   // Progress over the whole run: done counts resumed rows too, total = rows.size().
   // Same threading rules as ResultCallback (serialised, on worker threads).
   ResultCallback progress;

@@ -10,6 +10,8 @@
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <tuple>
+#include <vector>
 
 #include "search/sweep_runner.hpp"
 
@@ -187,6 +189,75 @@ TEST(Checkpoint, CorruptMiddleLineIsAnError) {
   text[second] = '#';  // a complete line that is not JSON
   write_file(path, text);
   EXPECT_THROW(load_checkpoint(path, hash), std::runtime_error);
+  std::remove(path.c_str());
+}
+
+// A record line whose text `edit` changed must be refused naming the file and its line.
+std::string bad_record_error(const std::string& name, const std::string& from, const std::string& to,
+                             const RecordCheck& check = {}) {
+  const std::string path = temp_path(name);
+  const std::string hash = "0123456789abcdef";
+  {
+    auto w = CheckpointWriter::create(path, hash);
+    ParamRow r;
+    r.values = {{"a", 1.0}};
+    Evaluation e;
+    e.score = 1.5;
+    e.detail = {{"walk_time_s", 1.5}};
+    w->append(0, r, e);
+  }
+  std::string text = read_file(path);
+  const std::size_t at = text.find(from);
+  if (at == std::string::npos) return "test bug: no '" + from + "' in " + text;
+  text.replace(at, from.size(), to);
+  write_file(path, text);
+  std::string message;
+  try {
+    load_checkpoint(path, hash, nullptr, {}, check);
+    message = "accepted";
+  } catch (const std::runtime_error& e) {
+    message = e.what();
+  }
+  std::remove(path.c_str());
+  return message;
+}
+
+TEST(Checkpoint, RecordsWithAFieldMissingOrABadRowIndexAreErrorsNamingFileAndLine) {
+  for (const auto& [from, to, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"\"row_index\":0", "\"row_index\":-1", "row_index -1 is not a row index"},
+           {"\"row_index\":0", "\"row_index\":1.5", "row_index 1.5 is not a row index"},
+           {"\"row_index\":0", "\"row_index\":\"0\"", "row_index \"0\""},
+           {"\"row_index\":0,", "", "row_index"},
+           {"\"params\":{\"a\":1.0},", "", "params"},
+           {"\"status\":\"ok\"", "\"state\":\"ok\"", "status"},
+           {"\"score\":1.5", "\"points\":1.5", "score"},
+           {"\"detail\":{\"walk_time_s\":1.5},", "", "detail"}}) {
+    const std::string e = bad_record_error("field", from, to);
+    EXPECT_NE(e.find("walker_ckpt_"), std::string::npos) << from << " -> " << to << ": " << e;
+    EXPECT_NE(e.find("line 2"), std::string::npos) << from << " -> " << to << ": " << e;
+    EXPECT_NE(e.find(needle), std::string::npos) << from << " -> " << to << ": " << e;
+    EXPECT_EQ(e.find("18446744073709551615"), std::string::npos) << e;
+  }
+}
+
+TEST(Checkpoint, ACallersRecordCheckIsAppliedWithFileAndLine) {
+  const RecordCheck needs_distance = [](std::size_t row, const Evaluation& e) {
+    if (!e.detail.contains("distance_m")) throw std::runtime_error("row " + std::to_string(row) + " lacks distance_m");
+  };
+  const std::string e = bad_record_error("check", "\"walk_time_s\"", "\"walk_time_s\"", needs_distance);
+  EXPECT_NE(e.find("line 2: row 0 lacks distance_m"), std::string::npos) << e;
+}
+
+TEST(Checkpoint, RunRowsPassesItsWarningsOn) {
+  const std::string path = temp_path("warnings");
+  std::atomic<int> calls{0};
+  const auto rows = make_rows(3);
+  run_rows(rows, CountingFn{&calls}, opts(path, false));
+  std::string text = read_file(path);
+  write_file(path, text + text.substr(text.find('\n') + 1, 20));  // a truncated copy of record 1
+  const RunResult r = run_rows(rows, CountingFn{&calls}, opts(path, true));
+  ASSERT_EQ(r.warnings.size(), 1u);
+  EXPECT_NE(r.warnings[0].find("ignoring truncated last line"), std::string::npos) << r.warnings[0];
   std::remove(path.c_str());
 }
 
