@@ -1,7 +1,9 @@
 #include "core/gait_file.hpp"
 
+#include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -36,6 +38,12 @@ Json dof_array_json(const DofArray& v) {
   return j;
 }
 
+std::vector<std::string> dof_names() {
+  std::vector<std::string> names;
+  for (int i = 0; i < kDofCount; ++i) names.emplace_back(kDofThesisNames[i]);
+  return names;
+}
+
 std::string join(const std::string& path, const std::string& key) { return path.empty() ? key : path + "." + key; }
 
 // Reader with the key path in every error.
@@ -43,8 +51,19 @@ class Reader {
  public:
   explicit Reader(std::string source) : source_(std::move(source)) {}
 
+  // A ConfigError (exit 2): a broken gait file is an input mistake, not a failed run.
   [[noreturn]] void fail(const std::string& key_path, const std::string& what) const {
-    throw std::runtime_error("gait file '" + source_ + "': " + what + " '" + key_path + "'");
+    throw ConfigError(source_, "", "gait file: " + what + " '" + key_path + "'");
+  }
+  // Every key of obj must be one of `allowed`: a misspelt key is never silently ignored.
+  void only(const Json& obj, const std::string& path, const std::vector<std::string>& allowed) const {
+    if (!obj.is_object()) fail(path, "expected an object at");
+    for (auto it = obj.begin(); it != obj.end(); ++it) {
+      if (std::find(allowed.begin(), allowed.end(), it.key()) != allowed.end()) continue;
+      std::string list;
+      for (const auto& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      throw ConfigError(source_, "", "gait file: unknown key '" + join(path, it.key()) + "' (expected one of: " + list + ")");
+    }
   }
   const Json& get(const Json& obj, const std::string& key, const std::string& path) const {
     if (!obj.is_object()) fail(path, "expected an object at");
@@ -67,6 +86,7 @@ class Reader {
   DofArray dof_array(const Json& obj, const std::string& key, const std::string& path) const {
     const Json& a = get(obj, key, path);
     const std::string p = join(path, key);
+    only(a, p, dof_names());
     DofArray out{};
     for (int i = 0; i < kDofCount; ++i) out[i] = number(a, std::string(kDofThesisNames[i]), p);
     return out;
@@ -144,9 +164,10 @@ LearnedGait gait_from_json_text(const std::string& text, const std::string& sour
   try {
     j = Json::parse(text);
   } catch (const nlohmann::json::exception& e) {
-    throw std::runtime_error("gait file '" + source + "': not valid JSON: " + e.what());
+    throw ConfigError(source, "", std::string("gait file: not valid JSON: ") + e.what());
   }
   const Reader r(source);
+  r.only(j, "", {"format", "version", "model", "period_s", "oscillators_per_dof", "dofs", "provenance"});
   if (r.string(j, "format", "") != kFormat) r.fail("format", "unexpected value at");
   if (r.number(j, "version", "") != kVersion) r.fail("version", "unsupported value at");
 
@@ -155,16 +176,19 @@ LearnedGait gait_from_json_text(const std::string& text, const std::string& sour
   if (!(g.period_s > 0.0)) r.fail("period_s", "must be > 0:");
   g.oscillators_per_dof = static_cast<int>(r.number(j, "oscillators_per_dof", ""));
   const Json& dofs = r.get(j, "dofs", "");
+  r.only(dofs, "dofs", dof_names());
   for (int i = 0; i < kDofCount; ++i) {
     const std::string name(kDofThesisNames[i]);
     const std::string path = "dofs." + name;
     const Json& jd = r.get(dofs, name, "dofs");
+    r.only(jd, path, {"motor", "offset_rad", "oscillators"});
     DofGait& d = g.dofs[i];
     d.offset_rad = r.number(jd, "offset_rad", path);
     const Json& oscs = r.get(jd, "oscillators", path);
     if (!oscs.is_array() || oscs.empty()) r.fail(path + ".oscillators", "expected a non-empty array at");
     for (std::size_t k = 0; k < oscs.size(); ++k) {
       const std::string op = path + ".oscillators[" + std::to_string(k) + "]";
+      r.only(oscs[k], op, {"frequency_rad_s", "amplitude_rad", "phase_rad"});
       OscillatorGait o;
       o.frequency_rad_s = r.number(oscs[k], "frequency_rad_s", op);
       o.amplitude_rad = r.number(oscs[k], "amplitude_rad", op);
@@ -178,6 +202,8 @@ LearnedGait gait_from_json_text(const std::string& text, const std::string& sour
   }
 
   const Json& jp = r.get(j, "provenance", "");
+  r.only(jp, "provenance", {"source_path", "first_row", "last_row", "t_begin_s", "t_end_s", "strides", "learning_settings",
+                            "rms_error_deg", "rms_error_vs_strides_deg", "rms_error_by_n_deg"});
   GaitProvenance& p = g.provenance;
   p.source_path = r.string(jp, "source_path", "provenance");
   p.first_row = static_cast<std::size_t>(r.number(jp, "first_row", "provenance"));
@@ -195,6 +221,7 @@ LearnedGait gait_from_json_text(const std::string& text, const std::string& sour
   if (!by_n.is_array()) r.fail("provenance.rms_error_by_n_deg", "expected an array at");
   for (std::size_t k = 0; k < by_n.size(); ++k) {
     const std::string bp = "provenance.rms_error_by_n_deg[" + std::to_string(k) + "]";
+    r.only(by_n[k], bp, {"oscillators", "rms_error_deg"});
     p.rms_error_by_n_deg.emplace_back(static_cast<int>(r.number(by_n[k], "oscillators", bp)),
                                       r.dof_array(by_n[k], "rms_error_deg", bp));
   }
@@ -210,7 +237,7 @@ void write_gait_file(const LearnedGait& gait, const std::string& path) {
 
 LearnedGait read_gait_file(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw std::runtime_error("gait file '" + path + "': cannot open");
+  if (!in) throw ConfigError(path, "", "gait file: cannot open");
   std::ostringstream text;
   text << in.rdbuf();
   return gait_from_json_text(text.str(), path);

@@ -12,6 +12,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "core/config_reader.hpp"
 #include "core/cpg_network.hpp"
 #include "core/gait_learning.hpp"
 #include "core/walk_csv.hpp"
@@ -125,6 +126,34 @@ TEST(GaitFile, MissingKeysAreNamedWithTheirPathAndTheFile) {
   EXPECT_NE(e.find("'format'"), std::string::npos) << e;
 
   EXPECT_NE(read_error("{ not json").find("not valid JSON"), std::string::npos);
+}
+
+TEST(GaitFile, UnknownKeysAreRejectedNamingTheKeyAndAllAllowedOnes) {
+  const nlohmann::ordered_json good = nlohmann::ordered_json::parse(gait_to_json_text(sample_gait()));
+  auto with = [&](const std::function<void(nlohmann::ordered_json&)>& add) {
+    nlohmann::ordered_json j = good;
+    add(j);
+    return read_error(j.dump());
+  };
+  std::string e = with([](auto& j) { j["periode_s"] = 1.0; });
+  EXPECT_NE(e.find("unknown key 'periode_s'"), std::string::npos) << e;
+  EXPECT_NE(e.find("expected one of: format, version, model, period_s, oscillators_per_dof, dofs, provenance"),
+            std::string::npos) << e;
+  e = with([](auto& j) { j["dofs"]["r_knee"]["oscillators"][0]["phase"] = 0.0; });
+  EXPECT_NE(e.find("'dofs.r_knee.oscillators[0].phase'"), std::string::npos) << e;
+  e = with([](auto& j) { j["dofs"]["r_knee"]["offset"] = 0.0; });
+  EXPECT_NE(e.find("'dofs.r_knee.offset'"), std::string::npos) << e;
+  e = with([](auto& j) { j["dofs"]["r_knee2"] = j["dofs"]["r_knee"]; });
+  EXPECT_NE(e.find("'dofs.r_knee2'"), std::string::npos) << e;
+  e = with([](auto& j) { j["provenance"]["note"] = "x"; });
+  EXPECT_NE(e.find("'provenance.note'"), std::string::npos) << e;
+}
+
+// A broken gait file is an input mistake: ConfigError, which the commands turn into exit 2.
+TEST(GaitFile, ErrorsAreConfigErrors) {
+  EXPECT_THROW(gait_from_json_text("{ not json", "probe.json"), ConfigError);
+  EXPECT_THROW(gait_from_json_text("{}", "probe.json"), ConfigError);
+  EXPECT_THROW(read_gait_file("/nonexistent/dir/gait.json"), ConfigError);
 }
 
 TEST(GaitFile, MissingFileIsNamed) {
