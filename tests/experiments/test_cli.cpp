@@ -3,11 +3,14 @@
 
 #include "tests/experiments/walker_process.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 #include <string>
+#include <vector>
 #include <sys/wait.h>
 
 namespace {
@@ -31,11 +34,40 @@ TEST(Cli, HelpAndUnknownCommand) {
   EXPECT_NE(o.output.find("unknown command 'fly'"), std::string::npos);
 }
 
+// The commands as `walker --help` lists them, so that a new command is covered without
+// editing this test; the known ones must all be there.
+std::vector<std::string> listed_commands() {
+  const std::string help = run_walker("--help").output;
+  std::vector<std::string> names;
+  std::istringstream lines(help.substr(help.find("commands:")));
+  std::string line;
+  while (std::getline(lines, line))
+    if (line.rfind("  ", 0) == 0 && line.size() > 2 && line[2] != ' ') names.push_back(line.substr(2, line.find(' ', 2) - 2));
+  return names;
+}
+
 TEST(Cli, EverySubcommandHasHelpWithUnits) {
-  for (const char* c : {"reproduce", "run", "learn", "stand", "replay", "physics-study", "bench"}) {
-    const Outcome o = run_walker(std::string(c) + " --help");
-    EXPECT_EQ(o.code, 0) << c;
-    EXPECT_NE(o.output.find("usage: walker"), std::string::npos) << c;
+  const std::vector<std::string> names = listed_commands();
+  for (const char* known : {"reproduce", "sweep", "fidelity", "run", "view", "learn", "stand", "replay", "physics-study",
+                            "bench", "optimize", "scaling-laws", "records"})
+    EXPECT_NE(std::find(names.begin(), names.end(), known), names.end()) << known << " missing from walker --help";
+  for (const std::string& c : names) {
+    SCOPED_TRACE(c);
+    const Outcome o = run_walker(c + " --help");
+    EXPECT_EQ(o.code, 0);
+    EXPECT_NE(o.output.find("usage: walker " + c), std::string::npos) << o.output;
+    // Every number option shows its unit ("[1]" for a plain count or factor) and its range.
+    std::istringstream lines(o.output);
+    std::string line;
+    int numbers = 0;
+    while (std::getline(lines, line)) {
+      if (line.rfind("  --", 0) != 0 || line.find(" .. ") == std::string::npos) continue;
+      ++numbers;
+      const std::string name = line.substr(2, line.find(' ', 2) - 2);
+      EXPECT_NE(line.find(name + " ["), std::string::npos) << "no unit: " << line;
+    }
+    const bool has_numbers = c != "view" && c != "learn" && c != "physics-study";
+    if (has_numbers) EXPECT_GT(numbers, 0) << "no number option with a unit and a range";
   }
   const Outcome run = run_walker("run --help");
   EXPECT_NE(run.output.find("--slope_deg [deg]"), std::string::npos);

@@ -113,23 +113,42 @@ TEST(Specs, EveryThesisTableHasAValidSpec) {
 
 // Spec row i carries thesis row i's values (so the order is the thesis's), the table's speed,
 // and a gain of 0 switches its reflex off. A spec that does not read fails here too.
+// Every row of every thesis table, in order: a spec that does not read fails the test (it is
+// never skipped), a row count that differs stops it, and a row whose values the test cannot
+// compare with anything of the spec's fails too, so that nothing passes unchecked.
 TEST(Specs, RowsCarryTheThesisValuesInOrder) {
-  int compared = 0;
+  int compared = 0, tables = 0;
   for (const auto& t : thesis_tables()) {
     const std::string id = t.at("id").get<std::string>();
     SCOPED_TRACE(id);
-    const ExperimentSpec s = read_experiment_spec(spec_path(id));
-    if (s.kind == SpecKind::stand || s.thesis_table.empty()) continue;
+    ExperimentSpec s;
+    try {
+      s = read_experiment_spec(spec_path(id));
+    } catch (const std::exception& e) {
+      ADD_FAILURE() << "the spec does not read: " << e.what();
+      continue;
+    }
+    // A spec that is not the table row by row (the scaling law is checked by its findings)
+    // is named here, never skipped silently.
+    static const std::set<std::string> kNotRowByRow = {"speed_parameter_scaling_law"};
+    if (kNotRowByRow.count(id)) {
+      EXPECT_TRUE(s.thesis_table.empty()) << "a spec listed as not row by row names its table: compare it";
+      ++tables;
+      continue;
+    }
+    EXPECT_EQ(s.thesis_table, id) << "the spec must name its thesis table";
     const auto& rows = t.at("rows");
-    ASSERT_EQ(rows.size(), s.rows.size());
+    ASSERT_EQ(rows.size(), s.rows.size()) << "one spec row per thesis row";
+    ++tables;
     for (size_t i = 0; i < rows.size(); ++i) {
       const TrialSetup setup = row_setup(s, i, TrialSetup{});
+      int in_row = 0;
       for (const auto& [key, value] : rows[i].items()) {
         if (!value.is_number()) continue;
         bool known = false;
         const double ours = workbench_value(setup, id, key, &known);
         if (!known) continue;
-        ++compared;
+        ++in_row;
         const std::string reflex = reflex_switch_for_gain(key);
         if (!reflex.empty() && value.get<double>() == 0.0) {
           EXPECT_FALSE(setup.flag(reflex)) << "row " << i << ": " << key << " 0 = reflex off";
@@ -139,10 +158,17 @@ TEST(Specs, RowsCarryTheThesisValuesInOrder) {
             << "row " << i << " " << key << ": spec " << ours << ", thesis " << value.get<double>();
         if (!reflex.empty()) EXPECT_TRUE(setup.flag(reflex)) << "row " << i << ": " << key << " set but its reflex is off";
       }
-      if (t.contains("speed") && !rows[i].contains("frequency") && s.kind != SpecKind::best_frequency)
+      if (t.contains("speed") && !rows[i].contains("frequency") && s.kind != SpecKind::best_frequency) {
+        ++in_row;
         EXPECT_TRUE(near(setup.number("speed"), t.at("speed").get<double>())) << "row " << i << " speed";
+      }
+      // A row with nothing to compare must say so here, by table, not pass silently.
+      static const std::set<std::string> kNothingToCompare = {"static_foot_force_sum", "backwards"};
+      if (!kNothingToCompare.count(id)) EXPECT_GT(in_row, 0) << "row " << i << ": no value compared";
+      compared += in_row;
     }
   }
+  EXPECT_EQ(tables, static_cast<int>(thesis_tables().size()));
   EXPECT_GT(compared, 100) << "the comparison must actually compare";
 }
 
