@@ -1,5 +1,6 @@
 #include "search/checkpoint.hpp"
 
+#include "core/config_reader.hpp"
 #include "core/fingerprint.hpp"
 
 #include <fcntl.h>
@@ -89,19 +90,22 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
     out.valid_bytes = pos;
     if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
     const std::string where = "checkpoint '" + path + "' line " + std::to_string(line_no) + ": ";
+    // A bad line is an input error (ConfigError, exit 2), named by file and line.
+    auto refuse = [&](const std::string& what) -> void {
+      throw ConfigError(path, "line " + std::to_string(line_no), what);
+    };
 
     nlohmann::json j;
     try {
       j = nlohmann::json::parse(line);
     } catch (const nlohmann::json::exception& e) {
-      throw std::runtime_error(where + "corrupt (" + e.what() + ")");
+      refuse(std::string("corrupt (") + e.what() + ")");
     }
     if (!have_header) {
       if (!j.is_object() || j.value("checkpoint", std::string()) != kMagic)
-        throw std::runtime_error(where + "not a walker-search checkpoint header");
+        refuse("not a walker-search checkpoint header");
       if (j.value("version", 0) != kVersion)
-        throw std::runtime_error(where + "unsupported checkpoint version " +
-                                 j.value("version", nlohmann::json()).dump());
+        refuse("unsupported checkpoint version " + j.value("version", nlohmann::json()).dump());
       // The parts first: "made with another gait" says more than a hash.
       std::string differs;
       const nlohmann::json saved = j.value("identity", nlohmann::json::object());
@@ -113,17 +117,17 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
         for (const auto& [part, value] : saved.items())
           if (!identity.count(part) && !identity.empty()) differs += (differs.empty() ? "" : ", ") + part + " (only in the checkpoint)";
       if (!differs.empty())
-        throw std::runtime_error("checkpoint '" + path + "' was made by a different run: " + differs +
-                                 "; use another checkpoint path, or delete the file to start over");
+        throw ConfigError(path, "", "checkpoint made by a different run: " + differs +
+                                        "; use another checkpoint path, or delete the file to start over");
       const std::string hash = j.value("spec_hash", std::string());
       if (hash != expected_hash)
-        throw std::runtime_error("checkpoint '" + path + "' belongs to a different spec (its spec hash is " + hash +
+        throw ConfigError(path, "", "checkpoint of a different spec (its spec hash is " + hash +
                                  ", this run's is " + expected_hash +
                                  "); use another checkpoint path, or delete the file to start over");
       have_header = true;
       continue;
     }
-    std::size_t index;
+    std::size_t index = 0;
     Evaluation e;
     try {
       if (!j.is_object()) throw std::runtime_error("a record must be an object");
@@ -143,9 +147,9 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
                                    std::to_string(index) + ": " + j.at("params").dump());
       }
     } catch (const nlohmann::json::exception& ex) {
-      throw std::runtime_error(where + "bad record (" + ex.what() + ")");
+      refuse(std::string("bad record (") + ex.what() + ")");
     } catch (const std::runtime_error& ex) {
-      throw std::runtime_error(where + ex.what());
+      refuse(ex.what());
     }
     if (!out.finished.emplace(index, std::move(e)).second)
       out.warnings.push_back(where + "row " + std::to_string(index) + " appears again; keeping the first record");

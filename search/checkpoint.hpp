@@ -49,13 +49,14 @@ struct CheckpointContents {
   std::uint64_t valid_bytes = 0;               // length of the complete lines; appends go after it
 };
 
-// Reads `path`. Throws std::runtime_error when
+// Reads `path`. Throws ConfigError (core/config_reader.hpp: an input error, exit 2) when
 //  - the header's identity differs from `identity` (the message names each differing part), or
 //  - the header's spec hash differs from `expected_hash` (a different spec), or
 //  - a complete line is not a valid record (corruption, not a kill): a field missing, a
 //    row_index that is not a whole number >= 0, or a record `check` refuses, or
 //  - `rows` is given and a record's params differ from rows[row_index].
-// Each of these messages names the file and the line.
+// Each of these messages names the file (and the line). An unreadable file is a
+// std::runtime_error.
 // A file without any complete line (e.g. killed while writing the header) loads
 // as empty. If a row index appears twice, the first record wins (with a warning).
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
