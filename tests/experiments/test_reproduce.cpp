@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <sys/wait.h>
 
@@ -63,6 +64,41 @@ TEST(Reproduce, ResumeRedoesNothing) {
   ASSERT_EQ(again.code, 0) << again.output;
   EXPECT_NE(again.output.find("ran 0 trials"), std::string::npos) << again.output;
   EXPECT_EQ(before, rows_of(d / "turning.json").dump());
+}
+
+// Warnings from loading a checkpoint reach stderr (they were collected and never shown).
+TEST(Reproduce, CheckpointWarningsArePrinted) {
+  const fs::path d = walker::testing::fresh_dir("reproduce_warnings");
+  const std::string run = "reproduce --quick --no_figures --replays none --only static_foot_force_sum --out " + d.string();
+  ASSERT_EQ(run_walker(run + " --keep_checkpoint").code, 0);
+  const fs::path ck = d / "reproduce.checkpoint.jsonl";
+  std::string text;
+  {
+    std::ifstream in(ck);
+    text.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  const std::size_t record = text.find('\n') + 1, end = text.find('\n', record) + 1;
+  // The first record once more (its row appears again), then a truncated line (a killed run).
+  std::ofstream(ck, std::ios::app) << text.substr(record, end - record) << text.substr(record, 20);
+  const Outcome o = run_walker(run + " --resume");
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("warning: checkpoint '" + ck.string() + "' line 4: row "), std::string::npos)
+      << o.output;
+  EXPECT_NE(o.output.find("appears again; keeping the first record"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("warning: checkpoint '" + ck.string() + "': ignoring truncated last line"), std::string::npos)
+      << o.output;
+}
+
+// --repeats is honoured with --quick (which otherwise means one start phase).
+TEST(Reproduce, RepeatsAreHonouredWithQuick) {
+  const fs::path d = walker::testing::fresh_dir("reproduce_repeats");
+  const Outcome o = run_walker("reproduce --quick --no_figures --replays none --repeats 2 --only baseline_no_feedback --out " +
+                               (d / "out").string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  std::ifstream in(d / "out" / "baseline_no_feedback.json");
+  const nlohmann::json t = nlohmann::json::parse(in);
+  EXPECT_EQ(t.at("repeats"), 2);
+  EXPECT_EQ(t.at("rows").at(0).at("repeats").size(), 2u);
 }
 
 TEST(Reproduce, UnknownTableIsAUsageError) {
