@@ -3,8 +3,8 @@
 // of its own and must
 //   - exit 2 (a usage or config error, never 0, 1 or a crash),
 //   - name the culprit (the option, the key or the path) in its message,
-//   - write nothing: the folder holds exactly what the case put there before (no new file,
-//     no changed file, no empty output folder).
+//   - write nothing: the folder, which is also the working folder of the run, holds exactly what
+//     the case put there before (no new file, no changed file, no empty output folder).
 // {d} in a case stands for its folder, {src} for the checkout, {ref} for the reference folder.
 #include <gtest/gtest.h>
 
@@ -265,7 +265,12 @@ TEST_P(BadInputs, ExitTwoNameTheCulpritWriteNothing) {
   auto fill = [&](const std::string& s) {
     return replace_all(replace_all(replace_all(s, "{d}", dir.string()), "{src}", kSource), "{ref}", WALKER_REFERENCE_DIR);
   };
+  // Run inside {d}: an output that a default relative path (results/, sweeps/, optimize.json)
+  // would put in the working folder is caught by the snapshot too.
+  const fs::path cwd = fs::current_path();
+  fs::current_path(dir);
   const auto o = run_walker(fill(b.args));
+  fs::current_path(cwd);
   EXPECT_EQ(o.code, 2) << fill(b.args) << "\n" << o.output;
   EXPECT_NE(o.output.find(fill(b.needle)), std::string::npos) << "the message must name " << fill(b.needle) << ":\n" << o.output;
   const auto after = snapshot(dir);
