@@ -60,12 +60,13 @@ struct LearnedGait {
 
 // JSON text (2-space indent, DOFs in DofArray order, doubles round-trip exactly).
 std::string gait_to_json_text(const LearnedGait& gait);
-// Parses and validates; errors name `source` and the key path, e.g.
-// "gait file 'x.json': missing key 'dofs.r_knee.oscillators[2].phase_rad'".
+// Parses and validates strictly (a missing, mistyped or unknown key is an error); errors are
+// ConfigErrors (exit 2) naming `source` and the key path, e.g.
+// "x.json: gait file: missing key 'dofs.r_knee.oscillators[2].phase_rad'".
 LearnedGait gait_from_json_text(const std::string& text, const std::string& source);
 
 void write_gait_file(const LearnedGait& gait, const std::string& path);  // throws on I/O error
-LearnedGait read_gait_file(const std::string& path);                     // throws std::runtime_error
+LearnedGait read_gait_file(const std::string& path);                     // throws ConfigError
 // The same, shared read-only by every trial of a run; a relative path is resolved by
 // resolve_data_path (core/data_paths.hpp).
 std::shared_ptr<const LearnedGait> load_gait(const std::string& path);
