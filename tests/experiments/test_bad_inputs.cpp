@@ -160,6 +160,11 @@ std::vector<BadInput> cases() {
       {"MissingBesideFolder", "reproduce --quick --beside {d}/nobeside --out {d}/out", "{d}/nobeside"},
       {"IdleModelSetting", "reproduce --quick --only baseline_no_feedback --B_knee 200 --out {d}/out", "--B_knee"},
       {"SweepWithoutSpec", "sweep --quick", "spec file"},
+      {"ReplaySpeedZero", "replay --speed 0", "--speed"},
+      {"StandNegativeSeconds", "stand --seconds -1", "--seconds"},
+      {"StandBadPhysics", "stand --physics bogus", "--physics"},
+      {"OptimizeUnknownSpaceName", "optimize --space bogus:0:1 --out {d}/o.json", "'bogus'"},
+      {"OptimizeBadConditionList", "optimize --speed 1,abc --out {d}/o.json", "--speed"},
       {"SweepBadStepper", "sweep {src}/experiments/examples/speed_with_scaled_gains.json --stepper bogus --out {d}/out",
        "--stepper"},
       // --- output paths: a missing parent is an error, nothing is created
@@ -181,6 +186,7 @@ std::vector<BadInput> cases() {
       {"SweepOutMissingFolder", "sweep {src}/experiments/examples/speed_with_scaled_gains.json --out {d}/missing/s",
        "{d}/missing"},
       {"FidelityOutMissingFolder", "fidelity --out {d}/missing/f", "{d}/missing"},
+      {"ViewNotARecording", "view {d}/rec.json --out {d}/v.html", "{d}/rec.json", text_file("rec.json", "{}")},
       {"ViewOutMissingFolder", "view {d}/rec.json --out {d}/missing/v.html", "{d}/missing", text_file("rec.json", "{}")},
       // --- config files
       {"ConfigMissingFile", "run --config {d}/none.json", "{d}/none.json"},
@@ -194,6 +200,8 @@ std::vector<BadInput> cases() {
       {"ConfigControlStep", "run --config {d}/c.json", "control_dt_s",
        text_file("c.json", R"({"controller": {"control_dt_s": 0.007}})")},
       {"ConfigBadPointer", "run --config {d}/c.json#/nope", "/nope", text_file("c.json", R"({"gains": {}})")},
+      {"ConfigIsAGaitFile", "run --config {src}/core/data/hoap2_gait.json", "unknown key"},
+      {"SpecIsNotASpec", "sweep {d}/spec.json --out {d}/out", "id", text_file("spec.json", "{}")},
       {"OptimizeConfigUnknownKey", "optimize --config {d}/c.json --out {d}/o.json", "budgett",
        text_file("c.json", R"({"budgett": 3})")},
       {"OptimizeConfigFractionalThreads", "optimize --config {d}/c.json --out {d}/o.json", "threads",
