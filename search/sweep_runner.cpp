@@ -56,7 +56,7 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
     nlohmann::json extra = {{"rows", rows.size()}, {"command", invocation()}};
     if (options.shard.active()) extra["shard"] = options.shard.text();
     if (options.resume && size >= 0) {
-      CheckpointContents loaded = load_checkpoint(path, hash, &rows, options.identity);
+      CheckpointContents loaded = load_checkpoint(path, hash, &rows, options.identity, options.check_record);
       out.warnings = std::move(loaded.warnings);
       for (auto& [index, e] : loaded.finished) {
         if (options.redo_errors && is_error(e)) continue;

@@ -36,6 +36,9 @@ struct RunOptions {
   // Only this slice of the rows (search/shard.hpp), into checkpoint_path; run_rows then
   // throws ShardDone instead of returning.
   Shard shard;
+  // With resume: checks each record read from the checkpoint (load_checkpoint's RecordCheck);
+  // a record it refuses stops the run, naming the file and line.
+  RecordCheck check_record;
   // Progress over the whole run: done counts resumed rows too, total = rows.size().
   // Same threading rules as ResultCallback (serialised, on worker threads).
   ResultCallback progress;
