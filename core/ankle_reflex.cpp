@@ -82,7 +82,8 @@ ReflexDecl ankle_reflex_decl() {
       Setting::choice("ankle_variant", {"eq15", "eq16", "eq17"}, 2,
                       "eq. 15 beta = B c, eq. 16 beta = B2 c/(t - t0), eq. 17 d(beta) = B3 dc (the thesis keeps eq. 17)")
           .in("variants"),
-      Setting::choice("ankle_c", {"foot", "stance", "body", "landing_hold"}, 0, "what c of eq. 15-17 is")
+      // Default body and webots: chosen by the fidelity study (results/fidelity.json, model m052).
+      Setting::choice("ankle_c", {"foot", "stance", "body", "landing_hold"}, 2, "what c of eq. 15-17 is")
           .in("readings")
           .rests_on("c(t) is the foot's center of pressure (the sum of the sensor values on the right of the sole, "
                     "minus the sum of the sensor values on the left) (3.3); every time the robot's feet impact the "
@@ -91,7 +92,7 @@ ReflexDecl ankle_reflex_decl() {
                     "right-minus-left corners of both soles, one beta for both ankle2",
                     "F_right - F_left (whole soles), one beta for both ankle2",
                     "each foot's c sampled at its landing, held through its stance"}),
-      Setting::choice("ankle_sign", {"fujitsu", "webots"}, 0, "in which joint sense beta = +B c holds")
+      Setting::choice("ankle_sign", {"fujitsu", "webots"}, 1, "in which joint sense beta = +B c holds")
           .in("readings")
           .rests_on("beta(t) = B c(t) (eq. 15), in the controller's unstated joint convention")
           .explain({"the Fujitsu file's sense (ankle-roll pulse -209): beta = -B c in model coordinates",

@@ -33,7 +33,8 @@ ReflexDecl hip_reflex_decl() {
           .in("readings")
           .rests_on("alpha is the value measured by the gyroscope (in radians) (3.5)")
           .explain({"torso roll w.r.t. gravity, rad", "gyro roll rate, rad/s"}),
-      Setting::choice("hip_sense", {"restore", "reverse"}, 0, "the sense of the hip2/ankle2 pair")
+      // Default reverse: chosen by the fidelity study (results/fidelity.json, model m052).
+      Setting::choice("hip_sense", {"restore", "reverse"}, 1, "the sense of the hip2/ankle2 pair")
           .in("readings")
           .rests_on("the hip2 reflex was accompanied by a reflex that tilts the corresponding ankle2 joint in the "
                     "opposite direction (3.5)")

@@ -46,7 +46,9 @@ inline constexpr double kScaleAnkleEq17Max = 5e-4;
 // survives such settings for 20-40 s and calls the reflex "softening the landing", so the plateau
 // must be a fraction of the gait's knee swing: 0.05-0.3 rad (3-17 deg) at B = 10, delta = 0.1 s;
 // 0.1 gives 0.1 rad (5.7 deg) at a 1 rad/s ramp, which the servo (P = 10/s, 5 rad/s) follows.
-inline constexpr double kScaleKneeRate = 0.1;
+// The default is the range's low end, 0.05, chosen by the fidelity study (results/fidelity.json,
+// model m052; before it: 0.1).
+inline constexpr double kScaleKneeRate = 0.05;
 inline constexpr double kScaleKneeRateMin = 0.05;
 inline constexpr double kScaleKneeRateMax = 0.3;
 

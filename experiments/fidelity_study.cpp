@@ -215,11 +215,13 @@ std::string value_text(const TrialSetup& s, const std::string& name) {
   return setting_value_text(*s.registry().find(name), s.value(name));
 }
 
-std::string label_of(const TrialSetup& s) {
+// The settings in which a model differs from the baseline (every model starts from it).
+std::string label_of(const TrialSetup& s, const TrialSetup& baseline) {
   std::string out;
   for (const Setting& st : s.registry().settings())
-    if (s.is_explicit(st.name)) out += (out.empty() ? "" : ", ") + st.name + " " + value_text(s, st.name);
-  return out.empty() ? "the defaults" : out;
+    if (s.is_explicit(st.name) && (!baseline.is_explicit(st.name) || s.value(st.name) != baseline.value(st.name)))
+      out += (out.empty() ? "" : ", ") + st.name + " " + value_text(s, st.name);
+  return out.empty() ? "the baseline" : out;
 }
 
 ojson explicit_json(const TrialSetup& s) {
@@ -275,13 +277,6 @@ ojson compact(const ojson& table) {
   }
   t["rows"] = rows;
   return t;
-}
-
-std::string fmt(double v, int precision = 3) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
 }
 
 ojson group_json(const GroupScore& g) {
@@ -406,7 +401,7 @@ class StudyRunner {
     std::vector<SweepRow> rows = study_.screening;
     if (r_.quick && rows.size() > 2) rows.resize(2);
     for (const SweepRow& row : rows) {
-      TrialSetup s;
+      TrialSetup s = before;  // not the defaults: they are the study's outcome
       for (const auto& [name, v] : row) s.set_json(name, v);
       screened.push_back(model(s, "screening"));
     }
@@ -449,7 +444,7 @@ class StudyRunner {
     if (std::find(judged.begin(), judged.end(), screened[0]) == judged.end()) judged.push_back(screened[0]);
     if (!r_.quick)
       for (const auto& settings : study_.also_judged) {
-        TrialSetup s;
+        TrialSetup s = before;  // not the defaults: they are the study's outcome
         for (const auto& [name, v] : settings) s.set_json(name, v);
         const std::size_t m = model(s, "named");
         if (std::find(judged.begin(), judged.end(), m) == judged.end()) judged.push_back(m);
@@ -494,7 +489,7 @@ class StudyRunner {
       j["stage"] = m.stage;
       if (!m.parent.empty()) j["parent"] = m.parent, j["change"] = m.change;
       j["settings"] = explicit_json(m.setup);
-      j["label"] = label_of(m.setup);
+      j["label"] = label_of(m.setup, models_[0].setup);
       j["score"] = m.score;
       j["calibration"] = group_json(m.scores.calibration);
       j["heldout"] = group_json(m.scores.heldout);

@@ -185,7 +185,9 @@ TEST(ReflexSet, AppliesScalesToThesisGains) {
   SupportPhase support;
   const SupportState s = support.update(f);
 
-  const SettingValues g = with({{"ankle", "1"}, {"ankle_variant", "eq17"}, {"B_ankle", "0.5"}, {"hip", "1"}, {"torso", "1"}});
+  // The readings are named: this checks the scales, whatever the defaults are.
+  const SettingValues g = with({{"ankle", "1"}, {"ankle_variant", "eq17"}, {"B_ankle", "0.5"}, {"hip", "1"}, {"torso", "1"},
+                                {"ankle_c", "foot"}, {"ankle_sign", "fujitsu"}, {"hip_sense", "restore"}});
   ReflexSet set(g);
   const ReflexOutput o = set.step(ReflexInput{f, s, 0.0, kDt});
   EXPECT_NEAR(o.beta_rad[index(Dof::l_ankle2)], -kScaleAnkleEq17 * 0.5 * 20.0 + kScaleHipAnkle * 100.0 * 0.05,
@@ -274,8 +276,9 @@ TEST(ReflexRegistry, ThesisMainSettingsAreTheDefaults) {
 }
 
 TEST(ReflexRegistry, ReadingsRestOnAThesisPhrase) {
-  for (const Setting& s : reflex_settings())
+  for (const Setting& s : reflex_settings()) {
     if (s.section == "readings" || s.section == "scales") EXPECT_FALSE(s.thesis.empty()) << s.name;
+  }
 }
 
 }  // namespace

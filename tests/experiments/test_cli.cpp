@@ -66,8 +66,10 @@ TEST(Cli, EverySubcommandHasHelpWithUnits) {
       const std::string name = line.substr(2, line.find(' ', 2) - 2);
       EXPECT_NE(line.find(name + " ["), std::string::npos) << "no unit: " << line;
     }
-    const bool has_numbers = c != "view" && c != "learn" && c != "physics-study";
-    if (has_numbers) EXPECT_GT(numbers, 0) << "no number option with a unit and a range";
+    const bool has_numbers = c != "view" && c != "learn" && c != "physics-study" && c != "merge";
+    if (has_numbers) {
+      EXPECT_GT(numbers, 0) << "no number option with a unit and a range";
+    }
   }
   const Outcome run = run_walker("run --help");
   EXPECT_NE(run.output.find("--slope_deg [deg]"), std::string::npos);

@@ -80,7 +80,7 @@ TEST(TableRunner, TheModelUnderliesEveryRowAndEntersTheIdentity) {
   const ExperimentSpec s = spec_from(R"({"id": "t", "base": {"condition": {"duration_s": 1}}, "rows": [{}]})");
   TableRunOptions a, b;
   a.show_progress = b.show_progress = false;
-  b.model.set_text("ankle_c", "body");
+  b.model.set_text("ankle_c", "landing_hold");  // not the default
   const TableRunOutput x = run_tables({s}, nlohmann::json::array(), gait(), a);
   const TableRunOutput y = run_tables({s}, nlohmann::json::array(), gait(), b);
   EXPECT_NE(x.identity.at("jobs"), y.identity.at("jobs"));
