@@ -3,9 +3,11 @@
 // conditions are evaluated in parallel and their scores aggregated. This is how
 // an optimisation whose NLopt phase is serial still uses every core.
 #include <cstddef>
+#include <limits>
 #include <string>
 #include <vector>
 
+#include "search/bounded_objective.hpp"
 #include "search/evaluator.hpp"
 
 namespace walker {
@@ -22,6 +24,10 @@ struct MultiConditionOptions {
   Aggregate aggregate = Aggregate::mean;
   int threads = 0;  // for the conditions of one gain set; 0 = OpenMP default
   std::string good_status = "ok";  // the status of a result without trouble ("walking" for trials)
+  // Bounds of one condition's score, for the early stop of the bounded objective below
+  // (e.g. 1.1 and 0 for the gain score of experiments/gain_objective.hpp).
+  double max_condition_score = std::numeric_limits<double>::infinity();
+  double min_condition_score = -std::numeric_limits<double>::infinity();
 };
 
 // Returns an objective of the gains alone. For a gain row g with id i it calls
@@ -39,5 +45,20 @@ struct MultiConditionOptions {
 // are the same either way.
 EvaluateFn make_multi_condition_objective(EvaluateFn trial, std::vector<ParamRow> conditions,
                                           MultiConditionOptions options = {});
+
+// The same objective, able to stop early (search/bounded_objective.hpp). With stop_below =
+// -infinity, or without finite max/min_condition_score, it is exactly the objective above.
+// Otherwise the conditions run one after another, in order (so where it stops does not
+// depend on the thread count), and after condition k it stops when even the best case
+// cannot reach stop_below:
+//   mean: (sum_{j<=k} s_j + (K-1-k) max_condition_score) / K < stop_below
+//   min:  min_{j<=k} s_j < stop_below
+// A stopped row has status "stopped after condition k: <bound>", as score the lower bound
+//   mean: (sum_{j<=k} s_j + (K-1-k) min_condition_score) / K,  min: min(min_{j<=k} s_j, min_condition_score)
+// and, in detail.conditions, {"condition", "status": "not run"} for the conditions skipped.
+// An error in a condition stops the row as an error row (as above). The completed
+// conditions' results are never changed.
+BoundedEvaluateFn make_bounded_multi_condition_objective(EvaluateFn trial, std::vector<ParamRow> conditions,
+                                                         MultiConditionOptions options = {});
 
 }  // namespace walker

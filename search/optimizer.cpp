@@ -82,7 +82,7 @@ double rank_score(const HistoryEntry& h, double failure_score) {
 // State of one serial NLopt run (the NLopt global phase or one local start).
 struct NloptRun {
   const ParameterSpace* space;
-  const EvaluateFn* objective;
+  const BoundedEvaluateFn* objective;
   const OptimizerOptions* options;
   Notifier* notifier;
   const char* phase;
@@ -92,7 +92,12 @@ struct NloptRun {
   std::vector<HistoryEntry> entries;
   std::map<std::vector<double>, double> seen;  // unit point -> rank score: never pay twice
   bool budget_hit = false;
+  double incumbent = kNeverStop;  // the best rank score of this run so far (early stop)
 };
+
+Evaluation evaluate_bounded(const BoundedEvaluateFn& fn, const ParamRow& row, std::size_t id, double stop_below) {
+  return evaluate_guarded([&](const ParamRow& r, std::size_t i) { return fn(r, i, stop_below); }, row, id);
+}
 
 double nlopt_objective(const std::vector<double>& x, std::vector<double>& /*grad: derivative-free*/, void* data) {
   NloptRun& run = *static_cast<NloptRun*>(data);
@@ -106,10 +111,11 @@ double nlopt_objective(const std::vector<double>& x, std::vector<double>& /*grad
   }
   ParamRow params = run.space->from_unit(u);
   const std::size_t id = run.first_id + run.entries.size();
-  Evaluation e = evaluate_guarded(*run.objective, params, id);
+  Evaluation e = evaluate_bounded(*run.objective, params, id, run.incumbent);
   run.entries.push_back(make_entry(id, run.phase, run.local_start, std::move(params), u, std::move(e)));
   run.notifier->notify(run.entries.back());
   const double r = rank_score(run.entries.back(), run.options->failure_score);
+  run.incumbent = std::max(run.incumbent, r);
   run.seen.emplace(std::move(u), r);
   return r;
 }
@@ -125,7 +131,7 @@ std::string run_nlopt(nlopt::opt& opt, NloptRun& run, std::vector<double> x0, bo
     // The real cap is run.budget (objective calls); this one only bounds the
     // cheap repeat calls answered from `seen`.
     opt.set_maxeval(static_cast<int>(std::min<std::size_t>(10 * run.budget + 10, std::numeric_limits<int>::max())));
-    if (known) run.seen.emplace(x0, f0);
+    if (known) run.seen.emplace(x0, f0), run.incumbent = std::max(run.incumbent, f0);
     double f = 0.0;
     const nlopt::result r = opt.optimize(x0, f);
     return nlopt_result_to_string(static_cast<nlopt_result>(r));
@@ -140,7 +146,7 @@ std::string run_nlopt(nlopt::opt& opt, NloptRun& run, std::vector<double> x0, bo
   }
 }
 
-void validate(const ParameterSpace& space, const EvaluateFn& objective, const OptimizerOptions& o) {
+void validate(const ParameterSpace& space, const BoundedEvaluateFn& objective, const OptimizerOptions& o) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("optimize: " + what); };
   if (space.size() == 0) fail("the parameter space has no dimensions");
   if (!objective) fail("no objective given");
@@ -191,8 +197,10 @@ std::vector<std::vector<double>> latin_hypercube(std::size_t n, std::size_t d, s
   return best;
 }
 
-OptimizationResult optimize(const ParameterSpace& space, const EvaluateFn& objective,
-                            const OptimizerOptions& options) {
+namespace {
+
+OptimizationResult optimize_impl(const ParameterSpace& space, const BoundedEvaluateFn& objective,
+                                 const OptimizerOptions& options, bool early_stop) {
   validate(space, objective, options);
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t d = space.size();
@@ -222,7 +230,24 @@ OptimizationResult optimize(const ParameterSpace& space, const EvaluateFn& objec
     notifier.notify(make_entry(i, batch_phase(i), -1, batch[i], batch_unit[i], e));
     if (notifier.failure) std::rethrow_exception(notifier.failure);  // parallel_evaluate stops and rethrows
   };
-  std::vector<Evaluation> batch_results = parallel_evaluate(batch, objective, popt);
+  std::vector<Evaluation> batch_results;
+  if (!early_stop || n_initial == 0) {
+    batch_results = parallel_evaluate(
+        batch, [&](const ParamRow& r, std::size_t i) { return objective(r, i, kNeverStop); }, popt);
+  } else {
+    // The initial points first: their best is the incumbent of the rest of the batch.
+    std::vector<std::size_t> first(n_initial), rest(batch.size() - n_initial);
+    std::iota(first.begin(), first.end(), std::size_t{0});
+    std::iota(rest.begin(), rest.end(), n_initial);
+    batch_results = parallel_evaluate(
+        batch, first, [&](const ParamRow& r, std::size_t i) { return objective(r, i, kNeverStop); }, popt);
+    double incumbent = kNeverStop;
+    for (const Evaluation& e : batch_results)
+      if (is_usable(e)) incumbent = std::max(incumbent, e.score);
+    for (Evaluation& e : parallel_evaluate(
+             batch, rest, [&](const ParamRow& r, std::size_t i) { return objective(r, i, incumbent); }, popt))
+      batch_results.push_back(std::move(e));
+  }
 
   std::vector<HistoryEntry> history;
   for (std::size_t i = 0; i < batch.size(); ++i)
@@ -231,7 +256,7 @@ OptimizationResult optimize(const ParameterSpace& space, const EvaluateFn& objec
   // --- Global phase, NLopt part (serial). --------------------------------------
   if (options.global == GlobalPhase::nlopt && n_global > history.size() && !notifier.cancelled.load()) {
     NloptRun run{&space, &objective, &options, &notifier, "global", -1, history.size(), n_global - history.size(),
-                 {}, {}, false};
+                 {}, {}, false, kNeverStop};
     std::vector<double> x0(d, 0.5);
     double f0 = 0.0;
     bool known = false;
@@ -272,7 +297,8 @@ OptimizationResult optimize(const ParameterSpace& space, const EvaluateFn& objec
   std::size_t next_id = history.size();
   for (std::size_t s = 0; s < n_starts; ++s) {
     const std::size_t b = local_budget / n_starts + (s < local_budget % n_starts ? 1 : 0);
-    runs.push_back({&space, &objective, &options, &notifier, "local", static_cast<int>(s), next_id, b, {}, {}, false});
+    runs.push_back({&space, &objective, &options, &notifier, "local", static_cast<int>(s), next_id, b, {}, {}, false,
+                    kNeverStop});
     next_id += b;
   }
   result.local_stop_reasons.resize(n_starts);
@@ -315,6 +341,18 @@ OptimizationResult optimize(const ParameterSpace& space, const EvaluateFn& objec
   result.history = std::move(history);
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return result;
+}
+
+}  // namespace
+
+OptimizationResult optimize(const ParameterSpace& space, const EvaluateFn& objective,
+                            const OptimizerOptions& options) {
+  return optimize_impl(space, objective ? never_stopping(objective) : BoundedEvaluateFn{}, options, false);
+}
+
+OptimizationResult optimize(const ParameterSpace& space, const BoundedEvaluateFn& objective,
+                            const OptimizerOptions& options) {
+  return optimize_impl(space, objective, options, true);
 }
 
 nlohmann::json to_json(const OptimizationResult& r) {

@@ -33,6 +33,14 @@
 // Failed evaluations (status "error: ..." or a non-finite score) are kept in
 // the history as they were but ranked, and shown to NLopt, as failure_score.
 //
+// Early stop (the BoundedEvaluateFn overload, search/bounded_objective.hpp): each call gets
+// an incumbent to beat, chosen so that it does not depend on thread timing: in the global
+// batch, the best usable score of the initial points (evaluated first, as their own batch;
+// -infinity without any); in an NLopt run (global or one local start), the best score that
+// run has seen so far, its start point's included (each run is serial). A stopped
+// evaluation keeps its status ("stopped ...") and its lower-bound score in the history and
+// is ranked, and shown to NLopt, by that bound: it is below the incumbent either way.
+//
 // Determinism: with a pure objective, the same options (seed included) give a
 // bit-identical history and result for any thread count. LHS uses its own
 // seeded generator (std::mt19937_64 with hand-written conversions, not the
@@ -53,6 +61,7 @@
 #include <nlopt.hpp>
 #include <nlohmann/json.hpp>
 
+#include "search/bounded_objective.hpp"
 #include "search/evaluator.hpp"
 #include "search/parameter_space.hpp"
 
@@ -114,6 +123,9 @@ struct OptimizationResult {
 // Throws std::invalid_argument for bad options; evaluation exceptions never
 // escape (they become "error: ..." entries).
 OptimizationResult optimize(const ParameterSpace& space, const EvaluateFn& objective,
+                            const OptimizerOptions& options = {});
+// The same with an objective that may stop early below the incumbent (see above).
+OptimizationResult optimize(const ParameterSpace& space, const BoundedEvaluateFn& objective,
                             const OptimizerOptions& options = {});
 
 // n points of a Latin hypercube in [0,1]^d, the most spread-out (maximin) of

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <atomic>
 #include <cmath>
 #include <stdexcept>
 
@@ -71,6 +72,78 @@ TEST(MultiCondition, StatusesAndErrors) {
   // The gains may not set a condition's parameter.
   EXPECT_THROW(fn(row({{"B_ankle", 1.0}, {"speed", 1.0}}), 0), std::invalid_argument);
   EXPECT_THROW(make_multi_condition_objective(trial, {}), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace walker
+
+namespace walker {
+namespace {
+
+MultiConditionOptions bounded_options(Aggregate a = Aggregate::mean) {
+  MultiConditionOptions o;
+  o.aggregate = a;
+  o.max_condition_score = 1.0;
+  o.min_condition_score = 0.0;
+  return o;
+}
+
+// Scores in [0, 1]: condition k scores s_k from the row.
+Evaluation scored(const ParamRow& r, std::size_t id) {
+  Evaluation e;
+  const std::size_t k = id % 3;
+  e.score = r.at(k == 0 ? "a" : k == 1 ? "b" : "c");
+  e.detail = {{"id", id}};
+  return e;
+}
+
+const std::vector<ParamRow> kThree = {ParamRow{}, ParamRow{}, ParamRow{}};
+
+TEST(BoundedMultiCondition, NeverStoppingIsExactlyTheObjective) {
+  const auto plain = make_multi_condition_objective(scored, kThree, bounded_options());
+  const auto bounded = make_bounded_multi_condition_objective(scored, kThree, bounded_options());
+  const ParamRow g = row({{"a", 0.1}, {"b", 0.7}, {"c", 0.3}});
+  const Evaluation p = plain(g, 4), never = bounded(g, 4, kNeverStop), low = bounded(g, 4, 0.2);
+  EXPECT_EQ(p.score, never.score);
+  EXPECT_EQ(p.detail, never.detail);
+  EXPECT_EQ(p.score, low.score);  // a reachable incumbent: everything runs, in order
+  EXPECT_EQ(p.detail, low.detail);
+  EXPECT_EQ(low.status, "ok");
+}
+
+TEST(BoundedMultiCondition, StopsOnceTheBestCaseCannotReachTheIncumbent) {
+  std::atomic<int> calls{0};
+  const EvaluateFn counted = [&](const ParamRow& r, std::size_t id) {
+    ++calls;
+    return scored(r, id);
+  };
+  const auto fn = make_bounded_multi_condition_objective(counted, kThree, bounded_options());
+  const ParamRow g = row({{"a", 0.1}, {"b", 0.7}, {"c", 0.3}});
+  // After a: at most (0.1 + 2) / 3 = 0.7 < 0.8.
+  const Evaluation e = fn(g, 4, 0.8);
+  EXPECT_EQ(calls.load(), 1);
+  EXPECT_TRUE(is_stopped(e));
+  EXPECT_EQ(e.status.rfind("stopped after condition 0", 0), 0u);
+  EXPECT_DOUBLE_EQ(e.score, 0.1 / 3.0);  // the lower bound: the others at 0
+  EXPECT_LE(e.score, make_multi_condition_objective(scored, kThree, bounded_options())(g, 4).score);
+  const auto& per = e.detail.at("conditions");
+  ASSERT_EQ(per.size(), 3u);
+  EXPECT_EQ(per[0].at("detail").at("id"), 4 * 3);  // the condition that ran: its own result and id
+  EXPECT_EQ(per[1].at("status"), "not run");
+  EXPECT_EQ(per[2].at("status"), "not run");
+  // After a and b: at most (0.8 + 1) / 3 = 0.6 < 0.65, but after a alone 0.7 >= 0.65.
+  calls = 0;
+  const Evaluation f = fn(g, 4, 0.65);
+  EXPECT_EQ(calls.load(), 2);
+  EXPECT_DOUBLE_EQ(f.score, 0.8 / 3.0);
+  // The minimum: stops as soon as one condition is below the incumbent.
+  const auto mn = make_bounded_multi_condition_objective(scored, kThree, bounded_options(Aggregate::min));
+  const Evaluation m = mn(g, 0, 0.2);
+  EXPECT_TRUE(is_stopped(m));
+  EXPECT_DOUBLE_EQ(m.score, 0.0);  // min(0.1, the floor)
+  // Without finite bounds it never stops.
+  const auto unbounded = make_bounded_multi_condition_objective(scored, kThree, MultiConditionOptions{});
+  EXPECT_FALSE(is_stopped(unbounded(g, 0, 0.99)));
 }
 
 }  // namespace

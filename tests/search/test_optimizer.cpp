@@ -5,6 +5,8 @@
 #include <atomic>
 #include <cmath>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 
 namespace walker {
@@ -201,6 +203,86 @@ TEST(Optimizer, RejectsBadOptions) {
   o.initial_points = {space.make_row({0, 1, 0})};
   o.initial_points[0].values[0].second = 10.0;  // out of bounds
   EXPECT_THROW(optimize(space, fn, o), std::invalid_argument);
+}
+
+// Early stop: the bounded overload passes a deterministic incumbent and keeps what a stopped
+// evaluation returns.
+struct Incumbents {
+  std::mutex mutex;
+  std::map<std::size_t, double> stop_below;  // id -> the incumbent it was given
+};
+
+// quadratic() shifted into [0, 1]-ish; "stops" (returns a lower bound, half the score minus 1)
+// whenever the score is below the incumbent, as a bounded objective may.
+BoundedEvaluateFn stopping(Incumbents& seen) {
+  return [&seen](const ParamRow& row, std::size_t id, double stop_below) {
+    {
+      std::lock_guard<std::mutex> lock(seen.mutex);
+      seen.stop_below[id] = stop_below;
+    }
+    Evaluation e;
+    e.score = quadratic(row.at("x"), row.at("y"), row.at("z"));
+    if (e.score < stop_below) {
+      e.score = e.score / 2.0 - 1.0;
+      e.status = "stopped: below the incumbent";
+    }
+    return e;
+  };
+}
+
+TEST(Optimizer, NeverStoppingBoundedObjectiveGivesTheSameHistory) {
+  const ParameterSpace space = make_space();
+  Counters c;
+  OptimizerOptions o;
+  o.budget = 60;
+  o.seed = 5;
+  o.initial_points = {space.from_unit({0.5, 0.5, 0.5})};
+  const EvaluateFn plain = watched(space, c, staircase);
+  const auto a = optimize(space, plain, o);
+  const auto b = optimize(space, never_stopping(plain), o);
+  EXPECT_TRUE(same_history(a, b));
+}
+
+TEST(Optimizer, EarlyStopIsDeterministicAndUsesEachRunsOwnIncumbent) {
+  const ParameterSpace space = make_space();
+  OptimizerOptions o;
+  o.budget = 80;
+  o.seed = 11;
+  o.initial_points = {space.from_unit({0.9, 0.1, 0.9}), space.from_unit({0.55, 0.6, 0.3})};
+  o.threads = 1;
+  Incumbents s1, s2;
+  const auto a = optimize(space, stopping(s1), o);
+  o.threads = 3;
+  const auto b = optimize(space, stopping(s2), o);
+  EXPECT_TRUE(same_history(a, b));
+  EXPECT_EQ(s1.stop_below, s2.stop_below);
+
+  const double best_initial = std::max(a.history[0].score, a.history[1].score);
+  std::size_t stopped = 0;
+  std::map<int, double> running;  // local start -> best score so far
+  for (const HistoryEntry& h : a.history) {
+    const double given = s1.stop_below.at(h.index);
+    if (h.phase == "initial") {
+      EXPECT_EQ(given, kNeverStop);
+    }
+    if (h.phase == "global") {
+      EXPECT_EQ(given, best_initial);
+    }
+    if (h.phase == "local") {
+      // The start point is the run's first incumbent; then its best so far.
+      if (running.count(h.local_start)) {
+        EXPECT_EQ(given, running[h.local_start]);
+      }
+      running[h.local_start] = std::max(given, h.score);
+    }
+    if (is_stopped(h.status)) {
+      ++stopped;
+      EXPECT_LT(h.score, given);  // a stopped point ranks below its incumbent
+    }
+  }
+  EXPECT_GT(stopped, 0u);
+  EXPECT_FALSE(is_stopped(a.best_status));
+  EXPECT_NEAR(a.best_params.at("x"), 1.3, 0.3);  // still finds the optimum
 }
 
 TEST(LatinHypercube, OnePointPerStratumAndDeterministic) {
