@@ -76,6 +76,11 @@ ScoreParts score_parts(const TrialResult& r, const Condition& c, const ScoreSett
   return p;
 }
 
+double max_gain_score(const ScoreSettings& s) {
+  const ScoreWeights& w = s.weights;
+  return s.goal == ScoreGoal::walk ? 1.0 + w.distance + w.regularity : 1.0 + w.regularity + w.turn;
+}
+
 std::string score_formula(const ScoreSettings& s) {
   const ScoreWeights& w = s.weights;
   const std::string S = "S = walk_time_s/duration_s";
@@ -226,8 +231,9 @@ std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const
   return out;
 }
 
-GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext& context) {
-  const auto t0 = std::chrono::steady_clock::now();
+namespace {
+
+void validate_spec(const GainSearchSpec& spec) {
   if (spec.conditions.empty()) throw std::invalid_argument("gain search: no conditions");
   if (!(spec.search_duration_s > 0.0) || !(spec.final_duration_s > 0.0))
     throw std::invalid_argument("gain search: durations must be > 0");
@@ -239,37 +245,12 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
       for (const Dimension& d : spec.space.dimensions())
         if (d.name == name) throw std::invalid_argument("'" + name + "' is both searched and set by a condition");
     }
+}
 
-  GainSearchOutcome out;
-  // --- 1. The search, at the (cheaper) search duration.
-  TrialSetup search_base = spec.base;
-  search_base.set("duration_s", spec.search_duration_s);
-  const EvaluateFn objective =
-      make_gain_objective(search_base, spec.conditions, spec.score, spec.aggregate, context, spec.optimizer.threads);
-  out.optimization = optimize(spec.space, objective, spec.optimizer);
-  const OptimizationResult& opt = out.optimization;
-  out.trials_run = opt.evaluations * spec.conditions.size();
-
-  // --- 2. Finalists: the best distinct points, re-run at the final duration.
-  std::vector<std::size_t> order(opt.history.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  auto rank = [&](std::size_t i) {
-    const HistoryEntry& h = opt.history[i];
-    return is_usable(h.score, h.status) ? h.score : -std::numeric_limits<double>::infinity();
-  };
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rank(a) > rank(b); });
-  for (std::size_t i : order) {
-    if (out.finalists.size() >= std::max<std::size_t>(spec.finalists, 1)) break;
-    const HistoryEntry& h = opt.history[i];
-    bool dup = false;
-    for (const Finalist& f : out.finalists) dup = dup || f.params == h.params;
-    if (dup) continue;
-    Finalist f;
-    f.params = h.params;
-    f.history_index = h.index;
-    f.search_score = h.score;
-    out.finalists.push_back(std::move(f));
-  }
+// Steps 2 and 3 of a gain search: out.finalists (params, history index, search score) are
+// run at the final duration; the winner is re-evaluated at the check phases.
+void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context, bool check_only_if_walks,
+                        GainSearchOutcome& out) {
   TrialSetup final_base = spec.base;
   final_base.set("duration_s", spec.final_duration_s);
   const std::size_t K = spec.conditions.size(), P = spec.check_phases_rad.size();
@@ -297,6 +278,8 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   out.best_final_score = w.final_score;
   const TrialSetup best_setup = setup_with(final_base, w.params);
   out.best_setup = best_setup;
+  bool winner_walks = true;
+  for (const TrialResult& r : w.final_trials) winner_walks = winner_walks && r.status == TrialStatus::walking;
 
   // --- 3. Re-evaluation of the winner at other start phases (not used to choose it), once
   // per group of conditions that differ in more than their start phase.
@@ -313,13 +296,15 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     for (std::size_t f : group_first) seen = seen || without_phase(spec.conditions[f]) == without_phase(spec.conditions[k]);
     if (!seen) group_first.push_back(k), checked_here[k] = true;
   }
+  const bool check = winner_walks || !check_only_if_walks;
   std::vector<TrialSetup> checks;
-  for (std::size_t k : group_first)
-    for (double ph : spec.check_phases_rad) {
-      TrialSetup s = setup_with(best_setup, spec.conditions[k]);
-      s.set("start_phase_rad", ph);
-      checks.push_back(s);
-    }
+  if (check)
+    for (std::size_t k : group_first)
+      for (double ph : spec.check_phases_rad) {
+        TrialSetup s = setup_with(best_setup, spec.conditions[k]);
+        s.set("start_phase_rad", ph);
+        checks.push_back(s);
+      }
   const std::vector<TrialResult> checked = run_trials(checks, context, spec.optimizer.threads);
   out.trials_run += checked.size();
   out.final_walks = true;
@@ -332,7 +317,7 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     co.final_trial = w.final_trials[k];
     co.final_score = gain_score(co.final_trial, co.resolved.condition(), spec.score);
     out.final_walks = out.final_walks && co.final_trial.status == TrialStatus::walking;
-    if (checked_here[k])
+    if (checked_here[k] && check)
       for (std::size_t p = 0; p < P; ++p, ++next) {
         const TrialResult& r = checked[next];
         co.phase_trials.push_back(r);
@@ -342,6 +327,81 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
       }
     out.per_condition.push_back(std::move(co));
   }
+}
+
+}  // namespace
+
+GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext& context) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate_spec(spec);
+
+  GainSearchOutcome out;
+  // --- 1. The search, at the (cheaper) search duration.
+  TrialSetup search_base = spec.base;
+  search_base.set("duration_s", spec.search_duration_s);
+  if (spec.early_stop) {
+    MultiConditionOptions m;
+    m.aggregate = spec.aggregate;
+    m.threads = spec.optimizer.threads;
+    m.good_status = to_string(TrialStatus::walking);
+    m.max_condition_score = max_gain_score(spec.score);
+    m.min_condition_score = 0.0;
+    const BoundedEvaluateFn objective = make_bounded_multi_condition_objective(
+        make_trial_objective(search_base, spec.score, context), spec.conditions, m);
+    out.optimization = optimize(spec.space, objective, spec.optimizer);
+  } else {
+    const EvaluateFn objective =
+        make_gain_objective(search_base, spec.conditions, spec.score, spec.aggregate, context, spec.optimizer.threads);
+    out.optimization = optimize(spec.space, objective, spec.optimizer);
+  }
+  const OptimizationResult& opt = out.optimization;
+  // Trials that ran: a stopped evaluation skipped the conditions it marks "not run".
+  for (const HistoryEntry& h : opt.history) {
+    std::size_t ran = spec.conditions.size();
+    if (h.detail.is_object() && h.detail.contains("conditions"))
+      for (const auto& c : h.detail.at("conditions")) ran -= c.value("status", std::string()) == "not run" ? 1 : 0;
+    out.trials_run += ran;
+  }
+
+  // --- 2. Finalists: the best distinct points, re-run at the final duration.
+  std::vector<std::size_t> order(opt.history.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  auto rank = [&](std::size_t i) {
+    const HistoryEntry& h = opt.history[i];
+    return is_usable(h.score, h.status) ? h.score : -std::numeric_limits<double>::infinity();
+  };
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return rank(a) > rank(b); });
+  for (std::size_t i : order) {
+    if (out.finalists.size() >= std::max<std::size_t>(spec.finalists, 1)) break;
+    const HistoryEntry& h = opt.history[i];
+    bool dup = false;
+    for (const Finalist& f : out.finalists) dup = dup || f.params == h.params;
+    if (dup) continue;
+    Finalist f;
+    f.params = h.params;
+    f.history_index = h.index;
+    f.search_score = h.score;
+    out.finalists.push_back(std::move(f));
+  }
+  finish_gain_search(spec, context, false, out);
+  out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return out;
+}
+
+GainSearchOutcome evaluate_candidates(const GainSearchSpec& spec, const std::vector<ParamRow>& candidates,
+                                      const TrialContext& context, bool check_only_if_walks) {
+  const auto t0 = std::chrono::steady_clock::now();
+  validate_spec(spec);
+  if (candidates.empty()) throw std::invalid_argument("evaluate_candidates: no candidates");
+  GainSearchOutcome out;
+  for (const ParamRow& c : candidates) {
+    spec.space.check_row(c);
+    Finalist f;
+    f.params = c;
+    f.search_score = kNaN;  // not searched
+    out.finalists.push_back(std::move(f));
+  }
+  finish_gain_search(spec, context, check_only_if_walks, out);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
 }

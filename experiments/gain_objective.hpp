@@ -72,6 +72,10 @@ inline double gain_score(const TrialResult& r, const Condition& c, const ScoreSe
   return score_parts(r, c, s).score;
 }
 
+// The highest score one trial can reach under `s` (walk: 1 + w_distance + w_regularity;
+// tight_turn: 1 + w_regularity + w_turn); every score is >= 0. The bounds of the early stop.
+double max_gain_score(const ScoreSettings& s);
+
 // The formula above as one line, for --help and result files.
 std::string score_formula(const ScoreSettings& s);
 nlohmann::ordered_json to_json(const ScoreSettings& s);
@@ -125,6 +129,10 @@ struct GainSearchSpec {
                                     // replacing each condition's own (conditions that differ only in
                                     // start phase are re-evaluated once)
   OptimizerOptions optimizer;       // budget, seed, threads, initial_points, ...
+  // Search evaluations over several conditions stop once the remaining conditions, all at
+  // max_gain_score, could not lift the mean (min) to the incumbent (search/optimizer.hpp,
+  // make_bounded_multi_condition_objective); they are kept as "stopped" with a lower bound.
+  bool early_stop = false;
 };
 
 struct ConditionOutcome {
@@ -167,6 +175,14 @@ struct GainSearchOutcome {
 
 // Throws std::invalid_argument for a bad spec (e.g. a name both searched and in a condition).
 GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext& context);
+
+// No search: the given points (at least one, in that order) are the finalists, run at the
+// final duration; the best is re-evaluated at the check phases as in run_gain_search, unless
+// `check_only_if_walks` and its final trials did not all walk the whole duration (then no
+// check trials are run and the share is 0). optimization stays empty (0 evaluations).
+// Used to try a carried-over gain set before optimising (experiments/record_ladder.hpp).
+GainSearchOutcome evaluate_candidates(const GainSearchSpec& spec, const std::vector<ParamRow>& candidates,
+                                      const TrialContext& context, bool check_only_if_walks = false);
 
 // Runs the setups (in parallel, `threads`, 0 = all) and returns their results in order.
 std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context, int threads);

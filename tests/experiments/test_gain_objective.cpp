@@ -191,5 +191,75 @@ TEST(GainObjective, GainSearchIsDeterministicAcrossThreadCounts) {
   EXPECT_THROW(run_gain_search(spec, ctx), std::invalid_argument);
 }
 
+TEST(GainObjective, EarlyStopIsDeterministicAndRunsFewerTrials) {
+  TrialContext ctx{gait()};
+  GainSearchSpec spec;
+  spec.base.set("ankle", 1.0);
+  spec.base.set("knee", 1.0);
+  spec.base.set("speed", 1.2);
+  spec.conditions = condition_product({{"start_phase_rad", {0.0, 1.0, 2.0}}});
+  spec.space = parse_search_space("B_ankle:0.01:3:log,B_knee:10:1000:log");
+  spec.search_duration_s = 4.0;
+  spec.final_duration_s = 4.0;
+  spec.finalists = 1;
+  spec.check_phases_rad = {0.5};
+  spec.optimizer.budget = 8;
+  spec.optimizer.seed = 3;
+  spec.optimizer.threads = 1;
+  const GainSearchOutcome full = run_gain_search(spec, ctx);
+  spec.early_stop = true;
+  const GainSearchOutcome a = run_gain_search(spec, ctx);
+  spec.optimizer.threads = 2;
+  const GainSearchOutcome b = run_gain_search(spec, ctx);
+  EXPECT_EQ(history_json(a.optimization).dump(), history_json(b.optimization).dump());
+  EXPECT_EQ(a.best, b.best);
+  EXPECT_LE(a.trials_run, full.trials_run);
+  // Every evaluation not stopped is the full search's evaluation of the same point.
+  for (const HistoryEntry& h : a.optimization.history) {
+    if (is_stopped(h.status)) {
+      EXPECT_LT(h.score, max_gain_score(spec.score));
+      continue;
+    }
+    for (const HistoryEntry& g : full.optimization.history)
+      if (g.params == h.params) {
+        EXPECT_EQ(g.score, h.score);
+      }
+  }
+  EXPECT_DOUBLE_EQ(max_gain_score(ScoreSettings{}), 1.1);
+  EXPECT_DOUBLE_EQ(max_gain_score(ScoreSettings{ScoreGoal::tight_turn, {}}), 1.55);
+}
+
+TEST(GainObjective, EvaluateCandidatesRunsTheFinalStepsOnly) {
+  TrialContext ctx{gait()};
+  GainSearchSpec spec;
+  spec.base.set("ankle", 1.0);
+  spec.base.set("speed", 1.0);
+  spec.conditions = {ParamRow{}};
+  spec.space = parse_search_space("B_ankle:0.01:3:log");
+  spec.final_duration_s = 1.0;
+  spec.check_phases_rad = {0.5, 2.5};
+  ParamRow p;
+  p.values = {{"B_ankle", 0.1}};
+  const GainSearchOutcome o = evaluate_candidates(spec, {p}, ctx, true);
+  EXPECT_EQ(o.optimization.evaluations, 0u);
+  ASSERT_EQ(o.finalists.size(), 1u);
+  EXPECT_EQ(o.best, p);
+  EXPECT_TRUE(o.final_walks);  // the first second stands
+  EXPECT_EQ(o.phase_trial_count, 2u);
+  EXPECT_EQ(o.trials_run, 3u);
+  EXPECT_DOUBLE_EQ(o.per_condition[0].resolved.number("duration_s"), 1.0);
+  // A candidate whose final trial falls: no check trials with check_only_if_walks.
+  spec.final_duration_s = 30.0;
+  spec.base.set("speed", 2.0);
+  const GainSearchOutcome f = evaluate_candidates(spec, {p}, ctx, true);
+  if (!f.final_walks) {
+    EXPECT_EQ(f.phase_trial_count, 0u);
+  }
+  ParamRow outside;
+  outside.values = {{"B_ankle", 30.0}};
+  EXPECT_THROW(evaluate_candidates(spec, {outside}, ctx), std::invalid_argument);
+  EXPECT_THROW(evaluate_candidates(spec, {}, ctx), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace walker
