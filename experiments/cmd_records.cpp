@@ -29,6 +29,8 @@
 #include "experiments/progress.hpp"
 #include "core/gait_file.hpp"
 #include "experiments/replays.hpp"
+#include "experiments/study_strategy.hpp"
+#include "search/level_ladder.hpp"
 #include "experiments/viewer_page.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
@@ -48,6 +50,7 @@ struct Settings {
   double search_duration_s = 30.0, final_duration_s = 60.0, min_progress_mps = 0.01;
   std::vector<double> check_phases = {0.5, 1.5, 2.5, 3.5, 4.5};
   bool quick = false;
+  StudyStrategy strategy = StudyStrategy::fast;
 };
 
 struct RecordDef {
@@ -144,6 +147,10 @@ struct Level {
   GainSearchSpec spec;
   GainSearchOutcome outcome;
   bool passes = false, robust = false;
+  bool probed = false;  // fast strategy: the carried gains passed as they were (no optimisation)
+  // Fast: what ran at this level before this outcome and failed (the probe's trials, the
+  // budget/4 search).
+  std::size_t screen_evaluations = 0, screen_trials = 0;
 };
 
 struct RecordRun {
@@ -167,15 +174,21 @@ bool passes(const RecordDef& d, const GainSearchOutcome& o, const Settings& st) 
   return true;
 }
 
+// The base setup's own values of the searched names, clamped into the space: what a fast
+// ladder probes at its first level.
+ParamRow base_point(const RecordDef& d) {
+  const ParameterSpace space = parse_search_space(d.space);
+  ParamRow p;
+  for (const Dimension& dim : space.dimensions())
+    p.values.push_back({dim.name, std::clamp(d.base.number(dim.name), dim.lower, dim.upper)});
+  return p;
+}
+
 RecordRun run_record(const RecordDef& d, const Settings& st, const TrialContext& ctx, int threads, Progress* progress) {
   const auto t0 = std::chrono::steady_clock::now();
   RecordRun run;
-  ParamRow warm;  // the last passing winner
-  std::size_t failures = 0;
-  for (double level : d.levels) {
-    Level L;
-    L.level = level;
-    GainSearchSpec& spec = L.spec;
+  auto level_spec = [&](double level, const ParamRow& warm) {
+    GainSearchSpec spec;
     spec.base = d.base;
     spec.conditions = {ParamRow{}};
     if (!d.level_name.empty()) spec.conditions[0].values.push_back({d.level_name, level});
@@ -188,16 +201,63 @@ RecordRun run_record(const RecordDef& d, const Settings& st, const TrialContext&
     spec.optimizer.budget = st.budget * d.budget_factor;
     spec.optimizer.seed = st.seed;
     spec.optimizer.threads = threads;
+    spec.early_stop = st.strategy == StudyStrategy::fast;
     if (warm.size() == spec.space.size()) spec.optimizer.initial_points = {warm};
     if (progress) spec.optimizer.on_evaluation = [progress](const HistoryEntry&) { progress->tick(); };
-    L.outcome = run_gain_search(spec, ctx);
+    return spec;
+  };
+  auto finish = [&](Level& L) {
     L.passes = passes(d, L.outcome, st);
     L.robust = L.passes && L.outcome.phase_walk_share() >= kRobustShare;
-    if (L.passes) warm = L.outcome.best;
-    failures = L.passes ? 0 : failures + 1;
+    LadderStep step{L.passes, L.outcome.best};
     run.levels.push_back(std::move(L));
-    if (failures >= st.patience) break;
-  }
+    return step;
+  };
+  // Fast: a level is optimised with budget / 4 first (most of the budget local, from the
+  // carried gains), and with the whole budget only if that winner fails (search/level_ladder.hpp).
+  // The turn (one level, a radius to minimise) gets its whole budget at once.
+  const bool staged = st.strategy == StudyStrategy::fast && !d.level_name.empty();
+  std::size_t screen_evaluations = 0, screen_trials = 0;
+  const StagedOptimise stage = [&](std::size_t i, const ParamRow& warm, std::size_t s) {
+    Level L;
+    L.level = d.levels[i];
+    L.spec = level_spec(L.level, warm);
+    if (staged && s == 0) {
+      L.spec.optimizer.budget = std::max<std::size_t>(L.spec.optimizer.budget / 4, 1);
+      L.spec.optimizer.global_fraction = 0.25;
+    }
+    L.outcome = run_gain_search(L.spec, ctx);
+    const bool ok = passes(d, L.outcome, st);
+    if (staged && s == 0 && !ok) {
+      screen_evaluations = L.outcome.optimization.evaluations;
+      screen_trials += L.outcome.trials_run;
+      return LadderStep{false, L.outcome.best};  // the whole budget follows
+    }
+    L.screen_evaluations = screen_evaluations;
+    L.screen_trials = screen_trials;
+    screen_evaluations = screen_trials = 0;
+    return finish(L);
+  };
+  const LadderOptimise optimise = in_stages(staged ? 2 : 1, stage);
+  // Fast: a level ladder first tries the carried gains at the pass criterion's own trials
+  // (search/level_ladder.hpp); the turn (one level, a radius to minimise) is always optimised.
+  LadderProbe probe;
+  if (st.strategy == StudyStrategy::fast && !d.level_name.empty())
+    probe = [&](std::size_t i, const ParamRow& carried) {
+      Level L;
+      L.level = d.levels[i];
+      L.spec = level_spec(L.level, carried);
+      L.probed = true;
+      L.outcome = evaluate_candidates(L.spec, {carried}, ctx, true);
+      LadderStep step{passes(d, L.outcome, st), carried};
+      if (!step.passes) {
+        screen_trials += L.outcome.trials_run;  // not kept: the level's optimisation follows
+        return step;
+      }
+      return finish(L);
+    };
+  const ParamRow start = probe ? base_point(d) : ParamRow{};
+  climb_ladder(d.levels.size(), st.patience, start, probe, optimise);
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }
@@ -217,7 +277,12 @@ nlohmann::ordered_json level_json(const Level& L, const RecordDef& d) {
   e["check_walk_share"] = o.phase_walk_share();
   e["evaluations"] = o.optimization.evaluations;
   e["warm_started"] = !L.spec.optimizer.initial_points.empty();
+  e["probe_passed"] = L.probed;
   e["trials_run"] = o.trials_run;
+  if (L.screen_evaluations > 0) {
+    e["screen_evaluations"] = L.screen_evaluations;  // the short search that failed first
+    e["screen_trials"] = L.screen_trials;
+  }
   e["wall_time_s"] = o.wall_time_s;
   return e;
 }
@@ -293,6 +358,9 @@ int cmd_records(const Args& argv) {
       OptionSpec::number({"finalists", "1", static_cast<double>(d.finalists), 1, 100, "best distinct points re-run at final length"}),
       OptionSpec::number({"min_progress_mps", "m/s", d.min_progress_mps, 0, 1, "least forward distance per second of a passing walk"}),
       OptionSpec::text("check_phases_rad", "0.5,1.5,2.5,3.5,4.5", "start phases of the re-evaluation [rad]"),
+      OptionSpec::text("strategy", "fast", "fast: probe the carried gains before optimising a level, stop search "
+                                           "evaluations that cannot beat the incumbent; full: optimise every level "
+                                           "(experiments/FAST_STUDIES.md)"),
       OptionSpec::flag("quick", "smoke version: budget 6, 2 levels per ladder, 3 s / 4 s trials, 2 check phases, no progress minimum"),
       OptionSpec::flag("quiet", "no progress on stderr"),
       OptionSpec::text("replays", "all", "replay pages of each record's final trial in <out>/replays/: all or none"),
@@ -314,12 +382,17 @@ int cmd_records(const Args& argv) {
           "`patience` failing levels. A level passes when the winner's final trial walks all of\n"
           "final_duration_s and moves forward >= min_progress_mps x duration (the turn: a fitted radius\n"
           "and an arc |heading| x radius at least that long).\n"
+          "--strategy fast (the default) first tries the carried gains (at the first level, the base\n"
+          "setup's) at a level's final and check trials and optimises only a level they fail, first with\n"
+          "budget/4 evaluations, with the whole budget only if that winner fails; search evaluations stop\n"
+          "once they cannot beat the incumbent. --strategy full optimises every level with the budget.\n"
           "The ladders run side by side (one per thread); results do not depend on --threads.",
           specs))
     return 0;
 
   Settings st;
   st.quick = args.flag("quick");
+  st.strategy = study_strategy_from_string(args.text("strategy"));
   if (st.quick) {
     st.budget = 6;
     st.finalists = 1;
@@ -392,7 +465,10 @@ int cmd_records(const Args& argv) {
   // The ladders expected to climb furthest first (probes: gravity walks down to 1-2 m/s^2, slopes
   // to a few degrees, speeds to ~1.2; the turn is one level), so no thread is left alone with a
   // long one at the end. Only the wall time depends on this order.
-  auto priority = [](const std::string& id) {
+  // Fast: the probed ladders are short, the turn's single optimisation is the longest job.
+  const bool turn_first = st.strategy == StudyStrategy::fast;
+  auto priority = [turn_first](const std::string& id) {
+    if (turn_first && id == "tightest_turn") return -1;
     return id == "lowest_gravity" ? 0 : id == "steepest_slope" ? 1 : id == "highest_speed" ? 2 : 3;
   };
   std::vector<std::size_t> order(defs.size());
@@ -414,6 +490,7 @@ int cmd_records(const Args& argv) {
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 
   nlohmann::ordered_json settings;
+  settings["strategy"] = to_string(st.strategy);
   settings["budget_per_level"] = st.budget;
   settings["seed"] = st.seed;
   settings["patience"] = st.patience;
@@ -436,7 +513,9 @@ int cmd_records(const Args& argv) {
   std::size_t evaluations = 0, trials = 0;
   for (std::size_t i = 0; i < defs.size(); ++i) {
     recs.push_back(record_json(defs[i], runs[i]));
-    for (const Level& L : runs[i].levels) evaluations += L.outcome.optimization.evaluations, trials += L.outcome.trials_run;
+    for (const Level& L : runs[i].levels)
+      evaluations += L.outcome.optimization.evaluations + L.screen_evaluations,
+          trials += L.outcome.trials_run + L.screen_trials;
   }
   const std::string out = args.text("out");
   if (replays) {

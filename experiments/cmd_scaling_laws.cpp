@@ -24,6 +24,8 @@
 #include "experiments/setup_options.hpp"
 #include "experiments/gain_objective.hpp"
 #include "experiments/progress.hpp"
+#include "experiments/speed_chains.hpp"
+#include "experiments/study_strategy.hpp"
 #include "experiments/table_runner.hpp"
 #include "core/gait_file.hpp"
 #include "search/parallel_evaluate.hpp"
@@ -56,6 +58,7 @@ struct Run {
   double speed = 0.0;
   std::uint64_t seed = 0;
   bool heldout = false;
+  bool warm_started = false;
   GainSearchOutcome outcome;
   bool enters_fit = false;
 };
@@ -70,7 +73,12 @@ struct Settings {
   std::vector<double> search_phases = {0.0, 3.14159};  // both feet first: robust, not lucky, gains
   std::vector<double> check_phases = {0.5, 1.5, 2.5, 3.5, 4.5};
   TrialSetup model;  // the model settings of the command line
+  StudyStrategy strategy = StudyStrategy::fast;
+  std::size_t patience = 1;  // fast: non-walking speeds in a row before a seed's chain stops
 };
+
+// Fast: half the evaluations per optimisation (most start from the neighbour's optimum).
+std::size_t fast_budget(const Settings& st) { return std::max<std::size_t>(1, st.budget / 2); }
 
 TrialSetup base_setup(const Settings& st) {
   TrialSetup s = st.model;
@@ -453,6 +461,11 @@ int cmd_scaling_laws(const Args& argv) {
       OptionSpec::number({"finalists", "1", static_cast<double>(d.finalists), 1, 100, "best distinct points re-run at final length"}),
       OptionSpec::text("search_phases_rad", "0,3.14159", "start phases the search scores (mean) [rad]"),
       OptionSpec::text("check_phases_rad", "0.5,1.5,2.5,3.5,4.5", "start phases of the re-evaluations [rad]"),
+      OptionSpec::text("strategy", "fast", "fast: per seed, climb the speeds from the neighbour's optimum with half "
+                                           "the budget, stop after `patience` non-walking speeds, stop search "
+                                           "evaluations that cannot beat the incumbent; full: every speed, whole "
+                                           "budget (experiments/FAST_STUDIES.md)"),
+      OptionSpec::number({"patience", "1", static_cast<double>(d.patience), 1, 100, "fast: non-walking speeds in a row before a seed's climb stops"}),
       OptionSpec::flag("quick", "smoke version: budget 6, speeds 1.0 and 1.1, 2 seeds, 3 s / 4 s trials, one search phase, held-out 1.05"),
       OptionSpec::flag("no_figure", "skip the SVG figure"),
       OptionSpec::flag("quiet", "no progress on stderr")};
@@ -470,7 +483,13 @@ int cmd_scaling_laws(const Args& argv) {
           "forms fitted (c x^3, c x^2, base^(1/x^2)) and the thesis scheme (0.1 x^3, 0.1 x^2, 500^(1/x^2))\n"
           "beside them. At the held-out speeds the power law's gains (clamped into the space), the thesis\n"
           "form fit's and the thesis scheme's run against the optima there, at the search and check\n"
-          "phases. Jobs run one per thread; results do not depend on --threads.",
+          "phases. --strategy fast (the default): per seed, the speeds are climbed in order, each\n"
+          "optimised with budget/2 evaluations from the same seed's optimum one step below, until\n"
+          "`patience` speeds in a row have no walking optimum (speed_max does not stop a walking\n"
+          "chain, speed_cap does); held-out speeds are optimised on their own (budget/2); search\n"
+          "evaluations stop once they cannot beat the incumbent. --strategy full: every speed of the\n"
+          "grid and every held-out speed with the whole budget, then beyond while an optimum walks.\n"
+          "Jobs run one per thread; results do not depend on --threads.",
           specs))
     return 0;
 
@@ -507,6 +526,8 @@ int cmd_scaling_laws(const Args& argv) {
   num("search_duration_s", st.search_duration_s);
   num("final_duration_s", st.final_duration_s);
   num("finalists", st.finalists);
+  num("patience", st.patience);
+  st.strategy = study_strategy_from_string(args.text("strategy"));
   if (args.has("heldout")) st.heldout = list("heldout");
   if (args.has("search_phases_rad")) st.search_phases = list("search_phases_rad");
   if (args.has("check_phases_rad")) st.check_phases = list("check_phases_rad");
@@ -541,24 +562,62 @@ int cmd_scaling_laws(const Args& argv) {
   };
   for (double x : grid) add_speed(x, false);
   for (double h : st.heldout) add_speed(h, true);
-  std::unique_ptr<Progress> progress;
-  if (!args.flag("quiet")) progress = std::make_unique<Progress>("scaling-laws", runs.size() * st.budget);
-  run_jobs(runs, 0, st, ctx, progress.get());
-  if (progress) progress->finish();
+  if (st.strategy == StudyStrategy::full) {
+    std::unique_ptr<Progress> progress;
+    if (!args.flag("quiet")) progress = std::make_unique<Progress>("scaling-laws", runs.size() * st.budget);
+    run_jobs(runs, 0, st, ctx, progress.get());
+    if (progress) progress->finish();
 
-  // --- Beyond speed_max, while an optimum at the last speed still walks.
-  double last = grid.empty() ? st.speed_max : grid.back();
-  auto walks_at = [&](double x) {
-    for (const Run& r : runs)
-      if (!r.heldout && r.speed == x && r.enters_fit) return true;
-    return false;
-  };
-  while (walks_at(last) && round6(last + st.speed_step) <= st.speed_cap + 1e-9) {
-    last = round6(last + st.speed_step);
-    grid.push_back(last);
-    const std::size_t first = runs.size();
-    add_speed(last, false);
-    run_jobs(runs, first, st, ctx, nullptr);
+    // --- Beyond speed_max, while an optimum at the last speed still walks.
+    double last = grid.empty() ? st.speed_max : grid.back();
+    auto walks_at = [&](double x) {
+      for (const Run& r : runs)
+        if (!r.heldout && r.speed == x && r.enters_fit) return true;
+      return false;
+    };
+    while (walks_at(last) && round6(last + st.speed_step) <= st.speed_cap + 1e-9) {
+      last = round6(last + st.speed_step);
+      grid.push_back(last);
+      const std::size_t first = runs.size();
+      add_speed(last, false);
+      run_jobs(runs, first, st, ctx, nullptr);
+    }
+  } else {
+    // --- Fast: a chain per seed up the speeds to speed_cap (experiments/speed_chains.hpp).
+    std::vector<double> chain = grid;
+    for (double x = round6((grid.empty() ? st.speed_min - st.speed_step : grid.back()) + st.speed_step);
+         x <= st.speed_cap + 1e-9; x = round6(x + st.speed_step))
+      chain.push_back(x);
+    std::vector<std::uint64_t> seeds;
+    for (std::size_t s = 0; s < st.seeds; ++s) seeds.push_back(st.first_seed + s);
+    std::unique_ptr<Progress> progress;
+    if (!args.flag("quiet"))
+      progress = std::make_unique<Progress>("scaling-laws (at most)", runs.size() * fast_budget(st));
+    const SpeedOptimise optimise = [&](double speed, std::uint64_t seed, const ParamRow& warm) {
+      GainSearchSpec spec = make_spec(st, speed, seed);
+      spec.optimizer.budget = fast_budget(st);
+      spec.early_stop = true;
+      if (warm.size() == spec.space.size()) spec.optimizer.initial_points = {warm};
+      if (progress) spec.optimizer.on_evaluation = [&progress](const HistoryEntry&) { progress->tick(); };
+      return run_gain_search(spec, ctx);
+    };
+    const std::vector<SpeedRun> chained =
+        run_speed_chains(chain, seeds, st.heldout, st.patience, st.threads, optimise,
+                         [](const GainSearchOutcome& o) { return o.final_walks; });
+    if (progress) progress->finish();
+    runs.clear();
+    for (const SpeedRun& c : chained) {
+      Run r;
+      r.speed = c.speed;
+      r.seed = c.seed;
+      r.heldout = c.heldout;
+      r.warm_started = c.warm_started;
+      r.outcome = c.outcome;
+      r.enters_fit = !c.heldout && c.walks;
+      runs.push_back(std::move(r));
+      if (!c.heldout && std::find(grid.begin(), grid.end(), c.speed) == grid.end()) grid.push_back(c.speed);
+    }
+    std::sort(grid.begin(), grid.end());
   }
   // Runs in speed order for the tables (held-out after the grid).
   std::stable_sort(runs.begin(), runs.end(), [](const Run& a, const Run& b) {
@@ -614,7 +673,12 @@ int cmd_scaling_laws(const Args& argv) {
   settings["reflexes"] = "ankle (eq. 17) + knee (eq. 20, B_knee_rate 10, delta 0.1 s) + sagittal (eq. 25, CoM); hip, torso off";
   settings["objective"] = to_json(ScoreSettings{});
   settings["aggregate"] = "mean over the search phases";
+  settings["strategy"] = to_string(st.strategy);
   settings["budget"] = st.budget;
+  if (st.strategy == StudyStrategy::fast) {
+    settings["budget_per_optimisation"] = fast_budget(st);
+    settings["patience"] = st.patience;
+  }
   settings["seeds"] = st.seeds;
   settings["first_seed"] = st.first_seed;
   settings["finalists"] = st.finalists;
@@ -661,6 +725,7 @@ int cmd_scaling_laws(const Args& argv) {
     e["check_walk_share"] = s.check_share;
     put_number(e, "check_mean_score", s.check_mean_score);
     e["evaluations"] = o.optimization.evaluations;
+    e["warm_started"] = r.warm_started;
     nlohmann::ordered_json first_walk = nullptr;
     for (std::size_t i = 0; i < o.optimization.history.size(); ++i)
       if (o.optimization.history[i].status == to_string(TrialStatus::walking)) {

@@ -158,3 +158,43 @@ TEST(RecordsCli, QuickRunWritesRecords) {
   const Outcome bad = run_walker("records --quick --quiet --only fastest --out " + d.string());
   EXPECT_EQ(bad.code, 2);
 }
+
+TEST(RecordsCli, BothStrategiesRunAndAreRecorded) {
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_records_strategy");
+  for (const char* s : {"full", "fast"}) {
+    const fs::path out = d / s;
+    const Outcome o = run_walker(std::string("records --quick --quiet --threads 2 --replays none --only "
+                                             "lowest_gravity,highest_speed --strategy ") + s + " --out " + out.string());
+    ASSERT_EQ(o.code, 0) << o.output;
+    const nlohmann::json j = read(out / "records.json");
+    EXPECT_EQ(j.at("settings").at("strategy"), s);
+    for (const auto& r : j.at("records"))
+      for (const auto& L : r.at("levels")) {
+        EXPECT_TRUE(L.contains("probe_passed"));
+        // A level the carried gains pass costs no search (fast only).
+        if (L.at("probe_passed").get<bool>()) {
+          EXPECT_EQ(std::string(s), "fast");
+          EXPECT_EQ(L.at("evaluations"), 0);
+        }
+      }
+  }
+  const Outcome bad = run_walker("records --quick --quiet --strategy quickest --out " + (d / "bad").string());
+  EXPECT_EQ(bad.code, 2);
+  EXPECT_NE(bad.output.find("--strategy"), std::string::npos) << bad.output;
+}
+
+TEST(ScalingLawsCli, FastStrategyClimbsPerSeed) {
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_scaling_strategy");
+  const Outcome o = run_walker("scaling-laws --quick --quiet --threads 2 --no_figure --strategy fast --out " + d.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  const nlohmann::json j = read(d / "scaling_laws.json");
+  EXPECT_EQ(j.at("settings").at("strategy"), "fast");
+  EXPECT_EQ(j.at("settings").at("budget_per_optimisation"), 3);  // budget 6 / 2
+  for (const auto& r : j.at("runs")) {
+    EXPECT_LE(r.at("evaluations").get<int>(), 3);
+    // Held-out speeds and each seed's first speed start cold; the chain warm-starts.
+    if (r.at("heldout").get<bool>() || r.at("speed").get<double>() == 1.0) EXPECT_FALSE(r.at("warm_started").get<bool>());
+  }
+  const Outcome bad = run_walker("scaling-laws --quick --quiet --strategy none --out " + d.string());
+  EXPECT_EQ(bad.code, 2);
+}
