@@ -148,6 +148,7 @@ struct Level {
   GainSearchOutcome outcome;
   bool passes = false, robust = false;
   bool probed = false;  // fast strategy: the carried gains passed as they were (no optimisation)
+  bool refined = false;  // fast: this passing level re-optimised with the whole budget before a stop
   // Fast: what ran at this level before this outcome and failed (the probe's trials, the
   // budget/4 search).
   std::size_t screen_evaluations = 0, screen_trials = 0;
@@ -236,9 +237,22 @@ RecordRun run_record(const RecordDef& d, const Settings& st, const TrialContext&
     L.screen_evaluations = screen_evaluations;
     L.screen_trials = screen_trials;
     screen_evaluations = screen_trials = 0;
-    return finish(L);
+    LadderStep step = finish(L);
+    step.thorough = !(staged && s == 0);
+    return step;
   };
   const LadderOptimise optimise = in_stages(staged ? 2 : 1, stage);
+  // Fast: before a ladder stops on a level it entered with gains from a probe or a budget/4
+  // search, the last passing level is optimised again with the whole budget and the failing
+  // level retried from that winner (search/level_ladder.hpp).
+  LadderOptimise refine;
+  if (staged)
+    refine = [&](std::size_t i, const ParamRow& warm) {
+      screen_evaluations = screen_trials = 0;
+      LadderStep step = stage(i, warm, 1);
+      run.levels.back().refined = true;
+      return step;
+    };
   // Fast: a level ladder first tries the carried gains at the pass criterion's own trials
   // (search/level_ladder.hpp); the turn (one level, a radius to minimise) is always optimised.
   LadderProbe probe;
@@ -257,7 +271,7 @@ RecordRun run_record(const RecordDef& d, const Settings& st, const TrialContext&
       return finish(L);
     };
   const ParamRow start = probe ? base_point(d) : ParamRow{};
-  climb_ladder(d.levels.size(), st.patience, start, probe, optimise);
+  climb_ladder(d.levels.size(), st.patience, start, probe, optimise, refine);
   run.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return run;
 }
@@ -278,6 +292,7 @@ nlohmann::ordered_json level_json(const Level& L, const RecordDef& d) {
   e["evaluations"] = o.optimization.evaluations;
   e["warm_started"] = !L.spec.optimizer.initial_points.empty();
   e["probe_passed"] = L.probed;
+  e["refined"] = L.refined;
   e["trials_run"] = o.trials_run;
   if (L.screen_evaluations > 0) {
     e["screen_evaluations"] = L.screen_evaluations;  // the short search that failed first

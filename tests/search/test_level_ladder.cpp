@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <stdexcept>
+#include <string>
 
 namespace walker {
 namespace {
@@ -66,6 +67,37 @@ TEST(LevelLadder, AProbeThatPassesSavesTheOptimisation) {
   climb_ladder(2, 1, ParamRow{}, probe, first);
   EXPECT_EQ(optimised, (std::vector<std::size_t>{0}));
   EXPECT_EQ(probed, (std::vector<std::size_t>{1}));
+}
+
+TEST(LevelLadder, ACheapStepIsRefinedBeforeTheLadderStops) {
+  // Level 2 passes only from a thorough winner of level 1; a cheap search passes levels 0, 1.
+  std::vector<std::string> calls;
+  const LadderOptimise optimise = [&](std::size_t level, const ParamRow& warm) {
+    calls.push_back("opt " + std::to_string(level));
+    const bool from_thorough = warm.size() && warm.at("g") >= 100.0;
+    return LadderStep{level < 2 || (level == 2 && from_thorough), point(static_cast<double>(level)), false};
+  };
+  const LadderOptimise refine = [&](std::size_t level, const ParamRow& warm) {
+    calls.push_back("refine " + std::to_string(level) + " from " + std::to_string(static_cast<int>(warm.at("g"))));
+    return LadderStep{true, point(100.0 + static_cast<double>(level)), true};
+  };
+  const auto visits = climb_ladder(5, 1, point(-1.0), LadderProbe{}, optimise, refine);
+  // 0, 1 pass cheaply; 2 fails; 1 is refined from what was carried into it (0's winner); 2
+  // passes from it; 3 fails, and 2's winner came from a cheap search: 2 is refined from 101.
+  EXPECT_EQ(calls, (std::vector<std::string>{"opt 0", "opt 1", "opt 2", "refine 1 from 0", "opt 2", "opt 3",
+                                              "refine 2 from 101", "opt 3"}));
+  ASSERT_EQ(visits.size(), 8u);
+  EXPECT_TRUE(visits[3].refined && visits[3].level == 1u);
+  EXPECT_TRUE(visits[4].retried && visits[4].passes);
+  EXPECT_FALSE(visits.back().passes);
+  // A thorough step is not refined: the ladder stops at once.
+  calls.clear();
+  const LadderOptimise thorough = [&](std::size_t level, const ParamRow&) {
+    calls.push_back("opt " + std::to_string(level));
+    return LadderStep{level < 1, point(0.0), true};
+  };
+  EXPECT_EQ(climb_ladder(5, 1, ParamRow{}, LadderProbe{}, thorough, refine).size(), 2u);
+  EXPECT_EQ(calls.size(), 2u);
 }
 
 TEST(LevelLadder, StagesRunUntilOnePasses) {
