@@ -98,7 +98,7 @@ target_link_libraries(walker PRIVATE walker_experiments)
 include(GNUInstallDirs)
 install(TARGETS walker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY core/data DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/core)
-install(DIRECTORY experiments/specs experiments/reference experiments/studies experiments/examples
+install(DIRECTORY experiments/specs experiments/records experiments/reference experiments/studies experiments/examples
         DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/experiments)
 
 # --- Tests: one GoogleTest executable per tests/<lib>/test_*.cpp file.

@@ -1,6 +1,7 @@
 // walker records: the workbench's records against the thesis's, from optimised gains. The
-// ladders, their pass criterion and the strategies are experiments/record_ladder.hpp; this file
-// reads the options and writes <out>/records.json and the replay pages.
+// records are specs (experiments/records/<id>.json, experiments/record_spec.hpp); the ladders,
+// their pass criterion and the strategies are experiments/record_ladder.hpp; this file reads
+// the options and writes <out>/records.json and the replay pages.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -17,6 +18,8 @@
 #include "experiments/setup_options.hpp"
 #include "experiments/gain_objective.hpp"
 #include "experiments/record_ladder.hpp"
+#include "experiments/record_spec.hpp"
+#include "core/data_paths.hpp"
 #include "experiments/progress.hpp"
 #include "core/gait_file.hpp"
 #include "experiments/replays.hpp"
@@ -118,7 +121,8 @@ int cmd_records(const Args& argv) {
   std::vector<OptionSpec> specs = {
       OptionSpec::text("out", "results", "results folder: <out>/records.json"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
-      OptionSpec::text("only", "", "comma-separated record ids (highest_speed, steepest_slope, lowest_gravity, tightest_turn)"),
+      OptionSpec::text("records", "experiments/records", "folder of record specs, <id>.json each (experiments/README.md)"),
+      OptionSpec::text("only", "", "comma-separated record ids (of --records: highest_speed, steepest_slope, tightest_turn, lowest_gravity)"),
       OptionSpec::whole({"budget", "1", static_cast<double>(d.budget), 1, 100000, "evaluations per level (x2 for the turn)"}),
       OptionSpec::whole({"seed", "1", static_cast<double>(d.seed), 0, 2147483647, "optimiser seed"}),
       OptionSpec::whole({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
@@ -139,7 +143,9 @@ int cmd_records(const Args& argv) {
   const CliArgs args(argv, specs);
   if (print_help_if_asked(
           args, "walker records [options]",
-          "Records against the thesis, from gains optimised with walker optimize's objective:\n"
+          "Records against the thesis, from gains optimised with walker optimize's objective. Each\n"
+          "record is a spec, --records/<id>.json (experiments/README.md, \"Record specs\"); the four of\n"
+          "experiments/records:\n"
           "  highest_speed   speeds 1.1, 1.15, ... 2.0; ankle + knee + sagittal + hip; space B_ankle,\n"
           "                  B_knee, B_ankle_bis, B1, B2\n"
           "  steepest_slope  1, 2, ... 15 deg; ankle + knee + sagittal + torso; space the three gains,\n"
@@ -193,7 +199,7 @@ int cmd_records(const Args& argv) {
   }
   TrialSetup model;
   apply_setup_options(args, model, model_sections());
-  std::vector<RecordDef> defs = record_defs(st, model);
+  std::vector<RecordDef> defs = record_defs(load_record_specs(resolve_data_path(args.text("records"))), st.quick, model);
   if (args.has("only")) {
     std::vector<RecordDef> chosen;
     for (const std::string& item : split_only_ids(args.text("only"))) {

@@ -55,6 +55,20 @@ double checked_value(ConfigReader& row, const std::string& key, const nlohmann::
 
 }  // namespace
 
+nlohmann::json read_spec_base(ConfigReader& cfg) {
+  ConfigReader base = cfg.child("base");
+  TrialSetup check;
+  check.read(base);
+  return base.node();
+}
+
+TrialSetup apply_spec_base(const TrialSetup& model, const nlohmann::json& base, const std::string& file) {
+  TrialSetup s = model;
+  ConfigReader reader(base.is_object() ? base : nlohmann::json::object(), file);
+  s.read(reader);
+  return s;
+}
+
 ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::string& file) {
   ConfigReader cfg(doc, file);
   // The optional sections, declared up front so that an unknown key's message lists them too.
@@ -70,12 +84,7 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   s.kind = kind == "trials" ? SpecKind::trials : kind == "stand" ? SpecKind::stand : SpecKind::best_frequency;
   s.about = cfg.string("about", "");
   s.assumptions = cfg.strings("assumptions");
-  {
-    ConfigReader base = cfg.child("base");
-    TrialSetup check;
-    check.read(base);
-    s.base = base.node();
-  }
+  s.base = read_spec_base(cfg);
   s.measure = cfg.string("measure", "walk_time_s", spec_measures());
   s.repeats = cfg.integer("repeats", 0, 0, 64);
   if (cfg.has("thesis")) {
@@ -143,11 +152,7 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   // nothing in that row, or a base value that does nothing in every row, is an error.
   std::vector<TrialSetup> setups;
   for (std::size_t i = 0; i < s.rows.size(); ++i) setups.push_back(row_setup(s, i, TrialSetup{}));
-  TrialSetup base_only;
-  {
-    ConfigReader base(s.base.is_object() ? s.base : nlohmann::json::object(), file);
-    base_only.read(base);
-  }
+  const TrialSetup base_only = apply_spec_base(TrialSetup{}, s.base, file);
   for (const Setting& st : trial_registry()->settings()) {
     if (!base_only.is_explicit(st.name)) continue;
     const bool acts = std::any_of(setups.begin(), setups.end(), [&](const TrialSetup& t) { return t.in_effect(st.name); });
@@ -163,9 +168,7 @@ ExperimentSpec read_experiment_spec(const std::string& path) {
 }
 
 TrialSetup row_setup(const ExperimentSpec& spec, std::size_t row, const TrialSetup& model) {
-  TrialSetup s = model;
-  ConfigReader base(spec.base.is_object() ? spec.base : nlohmann::json::object(), spec.path);
-  s.read(base);
+  TrialSetup s = apply_spec_base(model, spec.base, spec.path);
   const SpecRow& r = spec.rows.at(row);
   for (const auto& [name, v] : r.values) s.set(name, v);
   for (const auto& [name, v] : r.values)

@@ -76,6 +76,13 @@ const char* to_string(SpecKind k);
 // ConfigError (naming the spec file and the row) for a value that does nothing or is refused.
 TrialSetup row_setup(const ExperimentSpec& spec, std::size_t row, const TrialSetup& model);
 
+// A spec's "base": a setup (the schema walker run --config reads) under `cfg`'s key "base", read
+// strictly (unknown key: ConfigError naming the file and path) and kept as written, so that it
+// applies on top of whatever model the command line gives. Experiment and record specs share it.
+nlohmann::json read_spec_base(ConfigReader& cfg);
+// `model`, then `base` (as read_spec_base returned it); `file` names the spec in errors.
+TrialSetup apply_spec_base(const TrialSetup& model, const nlohmann::json& base, const std::string& file);
+
 // Measures a spec may name (TrialResult fields, and the stand/best-frequency results).
 const std::vector<std::string>& spec_measures();
 

@@ -12,18 +12,6 @@ namespace walker {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::vector<double> steps(double from, double to, double step) {
-  std::vector<double> v;
-  for (int i = 0;; ++i) {
-    const double x = std::round((from + i * step) * 1e6) / 1e6;
-    if (x > to + 1e-9) break;
-    v.push_back(x);
-  }
-  return v;
-}
-
 // The base setup's own values of the searched names, clamped into the space: what a fast
 // ladder probes at its first level.
 ParamRow base_point(const RecordDef& d) {
@@ -35,73 +23,6 @@ ParamRow base_point(const RecordDef& d) {
 }
 
 }  // namespace
-
-std::vector<RecordDef> record_defs(const RecordSettings& st, const TrialSetup& model) {
-  std::vector<RecordDef> defs;
-  const char* const gains3 = "B_ankle:0.001:3:log,B_knee:10:1000:log,B_ankle_bis:0.01:3:log";
-  {
-    RecordDef d;
-    d.base = model;
-    d.id = "highest_speed";
-    d.title = "highest speed multiplier walking 60 s";
-    d.unit = "x";
-    d.level_name = "speed";
-    d.levels = st.quick ? std::vector<double>{1.0, 1.1} : steps(1.1, 2.0, 0.05);
-    for (const char* reflex : {"ankle", "knee", "sagittal", "hip"}) d.base.set(reflex, 1.0);
-    d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM) + hip (eq. 22 + ankle2 companion)";
-    d.space = std::string(gains3) + ",B1:100:5000:log,B2:1:1000:log";
-    d.thesis = {{"value", 1.3},
-                {"text", "x1.3 walks on (4.1); x1.4 walks 34 s with its best settings; x1.5 walks 15 s"}};
-    defs.push_back(d);
-  }
-  {
-    RecordDef d;
-    d.base = model;
-    d.id = "steepest_slope";
-    d.title = "steepest slope climbed for 60 s";
-    d.unit = "deg";
-    d.level_name = "slope_deg";
-    d.levels = st.quick ? std::vector<double>{1.0, 2.0} : steps(1.0, 15.0, 1.0);
-    for (const char* reflex : {"ankle", "knee", "sagittal", "torso"}) d.base.set(reflex, 1.0);
-    d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM) + torso (eq. 26, tilt)";
-    d.space = std::string(gains3) + ",B_torso:50:2000:log,speed:0.8:1.4:linear,amplitude:0.6:1.0:linear";
-    d.thesis = {{"value", 4.0}, {"text", "4 deg walks on (B_torso 900, amplitude 0.76); 5 deg walks 32 s (4.4)"}};
-    defs.push_back(d);
-  }
-  {
-    RecordDef d;
-    d.base = model;
-    d.id = "tightest_turn";
-    d.title = "smallest turn radius of a 60 s walk";
-    d.unit = "m";
-    d.levels = {kNaN};  // one optimisation
-    for (const char* reflex : {"ankle", "knee", "sagittal", "turning"}) d.base.set(reflex, 1.0);
-    d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM) + turning (alpha/beta = 0.13/0.11)";
-    d.space = std::string("alpha_plus_beta_rad:0.02:0.92:linear,speed:0.8:1.3:linear,") + gains3;
-    d.goal = ScoreGoal::tight_turn;
-    d.budget_factor = 2;
-    d.thesis = {{"value", 0.65}, {"text", "0.65 m at alpha + beta = 0.17 rad, speed 1.3; smaller radii fall (4.2)"}};
-    defs.push_back(d);
-  }
-  {
-    RecordDef d;
-    d.base = model;
-    d.id = "lowest_gravity";
-    d.title = "lowest gravity walking 60 s";
-    d.unit = "m/s^2";
-    d.level_name = "gravity_mps2";
-    d.levels = st.quick ? std::vector<double>{9.81, 5.0}
-                        : std::vector<double>{9.81, 7.0, 5.0, 4.0, 3.0, 2.5, 2.0, 1.635, 1.3, 1.0, 0.8, 0.6, 0.5, 0.4, 0.3, 0.2};
-    d.lower_is_better = true;
-    for (const char* reflex : {"ankle", "knee", "sagittal"}) d.base.set(reflex, 1.0);
-    d.reflexes = "ankle (eq. 17) + knee (eq. 20) + sagittal (eq. 25, CoM)";
-    d.space = std::string("speed:0.1:1.6:linear,") + gains3;
-    d.thesis = {{"value", 1.635},
-                {"text", "1.635 m/s^2 (the moon, the lowest tried) walks at frequency 0.53 (4.5)"}};
-    defs.push_back(d);
-  }
-  return defs;
-}
 
 bool record_passes(const RecordDef& d, const GainSearchOutcome& o, const RecordSettings& st) {
   if (!o.final_walks) return false;

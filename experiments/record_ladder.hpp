@@ -1,5 +1,6 @@
 #pragma once
-// The records of `walker records` (experiments/FAST_STUDIES.md):
+// The ladders of `walker records` (experiments/FAST_STUDIES.md). The records are specs,
+// experiments/records/<id>.json (experiments/record_spec.hpp reads them into RecordDefs):
 //   highest_speed   the highest speed multiplier that walks 60 s (any thesis reflexes, hip included)
 //   steepest_slope  the steepest slope climbed for 60 s (torso reflex on)
 //   tightest_turn   the smallest turn radius of a 60 s walk (alpha + beta and gains optimised)
@@ -40,6 +41,7 @@ struct RecordSettings {
   StudyStrategy strategy = StudyStrategy::fast;
 };
 
+// One record as a ladder runs it (record_def() builds it from its spec and the model).
 struct RecordDef {
   std::string id, title, unit, level_name;  // level_name: the condition value a level sets ("" = none)
   std::vector<double> levels;               // in the order they are climbed
@@ -51,9 +53,6 @@ struct RecordDef {
   nlohmann::ordered_json thesis;            // labelled as the thesis's
   std::string reflexes;
 };
-
-// The four records with the command line's model settings (quick: 2 levels per ladder).
-std::vector<RecordDef> record_defs(const RecordSettings& st, const TrialSetup& model);
 
 struct RecordLevel {
   double level = std::numeric_limits<double>::quiet_NaN();  // NaN: no level (the turn)

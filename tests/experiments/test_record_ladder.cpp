@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/gait_file.hpp"
+#include "experiments/record_spec.hpp"
 
 namespace walker {
 namespace {
@@ -25,6 +26,11 @@ RecordSettings quick(StudyStrategy s) {
   return st;
 }
 
+// The four records of experiments/records, quick levels, default model.
+std::vector<RecordDef> quick_defs() {
+  return record_defs(load_record_specs(std::string(WALKER_SOURCE_DIR) + "/experiments/records"), true, TrialSetup{});
+}
+
 const RecordDef& def(const std::vector<RecordDef>& defs, const std::string& id) {
   for (const RecordDef& d : defs)
     if (d.id == id) return d;
@@ -33,7 +39,7 @@ const RecordDef& def(const std::vector<RecordDef>& defs, const std::string& id) 
 
 TEST(RecordLadder, PassCriterion) {
   const RecordSettings st = quick(StudyStrategy::fast);
-  const std::vector<RecordDef> defs = record_defs(st, TrialSetup{});
+  const std::vector<RecordDef> defs = quick_defs();
   GainSearchOutcome o;
   ConditionOutcome c;
   c.resolved.set("duration_s", 60.0);
@@ -59,7 +65,7 @@ TEST(RecordLadder, PassCriterion) {
 TEST(RecordLadder, FastLaddersProbeAndAreThreadIndependent) {
   TrialContext ctx{load_gait(default_gait_path())};
   const RecordSettings fast = quick(StudyStrategy::fast);
-  std::vector<RecordDef> defs = record_defs(fast, TrialSetup{});
+  std::vector<RecordDef> defs = quick_defs();
   defs = {def(defs, "lowest_gravity"), def(defs, "highest_speed")};
   const std::vector<RecordRun> one = run_records(defs, fast, ctx, 1, nullptr);
   const std::vector<RecordRun> two = run_records(defs, fast, ctx, 2, nullptr);
