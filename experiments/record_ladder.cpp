@@ -24,6 +24,18 @@ ParamRow base_point(const RecordDef& d) {
 
 }  // namespace
 
+RecordSettings quick_record_settings() {
+  RecordSettings st;
+  st.quick = true;
+  st.budget = 6;
+  st.finalists = 1;
+  st.search_duration_s = 3.0;
+  st.final_duration_s = 4.0;
+  st.check_phases = {0.5, 2.5};
+  st.min_progress_mps = 0.0;  // 4 s trials barely start stepping
+  return st;
+}
+
 bool record_passes(const RecordDef& d, const GainSearchOutcome& o, const RecordSettings& st) {
   if (!o.final_walks) return false;
   for (const ConditionOutcome& c : o.per_condition) {

@@ -41,6 +41,9 @@ struct RecordSettings {
   StudyStrategy strategy = StudyStrategy::fast;
 };
 
+// --quick: budget 6, 1 finalist, 3 s / 4 s trials, 2 check phases, no progress minimum.
+RecordSettings quick_record_settings();
+
 // One record as a ladder runs it (record_def() builds it from its spec and the model).
 struct RecordDef {
   std::string id, title, unit, level_name;  // level_name: the condition value a level sets ("" = none)
