@@ -95,10 +95,13 @@ void records_part(std::ostringstream& o, const ojson& doc) {
       if (!str(rec, "replay").empty()) setting += " ([replay](" + str(rec, "replay") + "))";
     }
     std::string levels;
-    const std::string level_key = r.value("id", "") == "highest_speed"    ? "speed"
-                                  : r.value("id", "") == "steepest_slope" ? "slope_deg"
-                                  : r.value("id", "") == "lowest_gravity" ? "gravity_mps2"
-                                                                          : "";
+    // The level setting is each level's first key (records_study.cpp writes it before "passes");
+    // a record without levels (the turn) starts with "passes".
+    std::string level_key;
+    const ojson& all_levels = r.value("levels", ojson::array());
+    if (!all_levels.empty() && all_levels.front().is_object() && !all_levels.front().empty() &&
+        all_levels.front().begin().key() != "passes")
+      level_key = all_levels.front().begin().key();
     for (const auto& L : r.value("levels", ojson::array())) {
       const std::string mark = L.value("passes", false) ? "✓" : "✗";
       const ojson& fin = L.value("final", ojson::object());

@@ -23,7 +23,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 nlohmann::ordered_json level_json(const RecordLevel& L, const RecordDef& d) {
   const GainSearchOutcome& o = L.outcome;
   nlohmann::ordered_json e;
-  if (!d.level_name.empty()) e[d.level_name] = L.level;
+  if (!d.level_name.empty()) e[d.level_name] = L.level;  // first: the report finds the level setting here
   e["passes"] = L.passes;
   e["robust"] = L.robust;
   e["best"] = o.best.to_json();

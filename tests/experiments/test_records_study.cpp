@@ -10,6 +10,7 @@
 #include "core/config_reader.hpp"
 #include "core/gait_file.hpp"
 #include "experiments/record_spec.hpp"
+#include "experiments/records_report.hpp"
 
 namespace walker {
 namespace {
@@ -43,6 +44,9 @@ TEST(RecordsStudy, QuickRecordIsTypedAndWritten) {
   const nlohmann::json back = load_json_file((dir / "records.json").string());
   EXPECT_EQ(back["records"][0]["id"], "lowest_gravity");
   EXPECT_FALSE(std::filesystem::exists(dir / "replays"));
+  // The report names each level by its level setting's value (9.81, 5 m/s^2), whatever the id.
+  const std::string md = render_records_section(dir.string());
+  EXPECT_NE(md.find("| 9.81 "), std::string::npos) << md;
   std::filesystem::remove_all(dir);
 }
 
