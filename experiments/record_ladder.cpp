@@ -150,19 +150,19 @@ std::vector<RecordRun> run_records(const std::vector<RecordDef>& defs, const Rec
   const int inner = std::max(1, threads / std::max(outer, 1));
   std::vector<RecordRun> runs(defs.size());
   std::exception_ptr failure;
-  // The ladders expected to climb furthest first (probes: gravity walks down to 1-2 m/s^2, slopes
-  // to a few degrees, speeds to ~1.2; the turn is one level), so no thread is left alone with a
-  // long one at the end. Only the wall time depends on this order.
-  // Fast: the probed ladders are short, the turn's single optimisation is the longest job.
-  const bool turn_first = st.strategy == StudyStrategy::fast;
-  auto priority = [turn_first](const std::string& id) {
-    if (turn_first && id == "tightest_turn") return -1;
-    return id == "lowest_gravity" ? 0 : id == "steepest_slope" ? 1 : id == "highest_speed" ? 2 : 3;
+  // The ladders expected to climb furthest first (their specs' start_rank: gravity walks down to
+  // 1-2 m/s^2, slopes to a few degrees, speeds to ~1.2; the turn is one level), so no thread is
+  // left alone with a long one at the end. Only the wall time depends on this order.
+  // Fast: the probed ladders are short, a single optimisation (the turn) is the longest job.
+  const bool single_first = st.strategy == StudyStrategy::fast;
+  auto priority = [single_first](const RecordDef& d) {
+    if (single_first && d.level_name.empty()) return std::numeric_limits<int>::min();
+    return d.start_rank;
   };
   std::vector<std::size_t> order(defs.size());
   for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
   std::stable_sort(order.begin(), order.end(),
-                   [&](std::size_t a, std::size_t b) { return priority(defs[a].id) < priority(defs[b].id); });
+                   [&](std::size_t a, std::size_t b) { return priority(defs[a]) < priority(defs[b]); });
 #pragma omp parallel for schedule(dynamic, 1) num_threads(outer)
   for (std::ptrdiff_t k = 0; k < static_cast<std::ptrdiff_t>(defs.size()); ++k) {
     const std::size_t i = order[static_cast<std::size_t>(k)];

@@ -55,6 +55,7 @@ struct RecordDef {
   std::size_t budget_factor = 1;            // the single-level turn gets more
   nlohmann::ordered_json thesis;            // labelled as the thesis's
   std::string reflexes;
+  int start_rank = 0;  // ladders expected to climb furthest start first (lower first): wall time only
 };
 
 struct RecordLevel {

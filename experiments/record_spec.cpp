@@ -103,6 +103,7 @@ RecordSpec record_spec_from_json(const nlohmann::json& doc, const std::string& f
     if (!base.in_effect(dim.name)) cfg.fail("space", dim.name + " does nothing in the base setup: " + base.why_idle(dim.name));
   s.goal = score_goal_from_string(cfg.string("goal", "walk", {"walk", "tight_turn"}));
   s.budget_factor = static_cast<std::size_t>(cfg.integer("budget_factor", 1, 1, 100));
+  s.start_rank = cfg.integer("start_rank", 0, -1000000, 1000000);
   if (cfg.has("thesis")) {
     ConfigReader t = cfg.child("thesis");
     t.require("value");
@@ -148,6 +149,7 @@ RecordDef record_def(const RecordSpec& spec, bool quick, const TrialSetup& model
   d.budget_factor = spec.budget_factor;
   d.thesis = spec.thesis;
   d.reflexes = spec.reflexes;
+  d.start_rank = spec.start_rank;
   return d;
 }
 

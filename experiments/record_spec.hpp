@@ -13,7 +13,7 @@
 //     "lower_is_better": false,
 //     "base": {<setup sections, as walker run --config>},
 //     "reflexes": "...", "space": "B_ankle:0.001:3:log,...",   space: as walker optimize --space
-//     "goal": "walk", "budget_factor": 1,
+//     "goal": "walk", "budget_factor": 1, "start_rank": 2,
 //     "thesis": {"value": 1.3, "text": "..."}
 //   }
 #include <string>
@@ -35,6 +35,7 @@ struct RecordSpec {
   std::size_t budget_factor = 1;
   nlohmann::ordered_json thesis;  // {"value", "text"}, or null
   int order = 0;
+  int start_rank = 0;  // which ladders start first on few threads (lower first; wall time only)
   std::string path;  // the file
 };
 

@@ -130,6 +130,11 @@ TEST(RecordSpec, FilesReadBackIntoTheCppDefinitions) {
       ASSERT_EQ(files.size(), cpp.size());
       for (std::size_t i = 0; i < cpp.size(); ++i) expect_same(files[i], cpp[i]);
     }
+  // The start order the C++ scheduler had by id: gravity, slope, speed, then the turn.
+  const std::vector<RecordDef> defs = record_defs(specs, true, TrialSetup{});
+  std::vector<int> ranks;
+  for (const RecordDef& d : defs) ranks.push_back(d.start_rank);
+  EXPECT_EQ(ranks, (std::vector<int>{2, 1, 3, 0}));
 }
 
 TEST(RecordSpec, LevelRanges) {
