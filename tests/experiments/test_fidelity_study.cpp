@@ -80,7 +80,9 @@ TEST(Fidelity, QuickStudyChoosesByTheCalibrationCriterionWhateverTheThreads) {
   }
   EXPECT_EQ(chosen, best);
   for (const auto& m : a.at("models")) {
-    if (m.at("id") == a.at("chosen")) EXPECT_TRUE(m.at("heldout").at("run").get<bool>()) << "the chosen model is judged";
+    if (m.at("id") == a.at("chosen")) {
+      EXPECT_TRUE(m.at("heldout").at("run").get<bool>()) << "the chosen model is judged";
+    }
   }
   EXPECT_FALSE(a.at("sensitivity").empty());
   EXPECT_FALSE(std::filesystem::exists(dir1 / "fidelity_work")) << "work files are removed after a complete study";

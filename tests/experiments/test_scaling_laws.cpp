@@ -79,7 +79,9 @@ TEST(ScalingLaws, TinyStudyIsTypedAndThreadIndependent) {
   EXPECT_EQ(without_times(one.table).dump(), without_times(two.table).dump());
   for (int g = 0; g < 3; ++g) {
     EXPECT_EQ(one.fits[g].ok, two.fits[g].ok);
-    if (one.fits[g].ok) EXPECT_EQ(one.fits[g].pooled.k, two.fits[g].pooled.k);
+    if (one.fits[g].ok) {
+      EXPECT_EQ(one.fits[g].pooled.k, two.fits[g].pooled.k);
+    }
   }
 }
 

@@ -156,7 +156,9 @@ TEST(Specs, RowsCarryTheThesisValuesInOrder) {
         }
         EXPECT_TRUE(near(ours, value.get<double>()))
             << "row " << i << " " << key << ": spec " << ours << ", thesis " << value.get<double>();
-        if (!reflex.empty()) EXPECT_TRUE(setup.flag(reflex)) << "row " << i << ": " << key << " set but its reflex is off";
+        if (!reflex.empty()) {
+          EXPECT_TRUE(setup.flag(reflex)) << "row " << i << ": " << key << " set but its reflex is off";
+        }
       }
       if (t.contains("speed") && !rows[i].contains("frequency") && s.kind != SpecKind::best_frequency) {
         ++in_row;
@@ -164,7 +166,9 @@ TEST(Specs, RowsCarryTheThesisValuesInOrder) {
       }
       // A row with nothing to compare must say so here, by table, not pass silently.
       static const std::set<std::string> kNothingToCompare = {"static_foot_force_sum", "backwards"};
-      if (!kNothingToCompare.count(id)) EXPECT_GT(in_row, 0) << "row " << i << ": no value compared";
+      if (!kNothingToCompare.count(id)) {
+        EXPECT_GT(in_row, 0) << "row " << i << ": no value compared";
+      }
       compared += in_row;
     }
   }
