@@ -44,7 +44,7 @@ struct Settings {
   double global_fraction = 0.4;
   std::string aggregate = "mean", goal = "walk";
   double search_duration_s = 30.0, final_duration_s = 60.0;
-  std::vector<double> check_phases = {0.5, 1.5, 2.5, 3.5, 4.5};
+  std::vector<double> check_phases = kCheckPhasesRad;
   bool start_from_base = false;
 };
 

@@ -41,6 +41,10 @@
 
 namespace walker {
 
+// The start phases at which an optimum is re-evaluated (optimize, records, scaling-laws).
+inline const std::vector<double> kCheckPhasesRad = {0.5, 1.5, 2.5, 3.5, 4.5};
+
+
 enum class ScoreGoal { walk, tight_turn };
 std::string to_string(ScoreGoal g);               // "walk" | "tight_turn"
 ScoreGoal score_goal_from_string(const std::string& s);  // throws std::invalid_argument
@@ -125,7 +129,7 @@ struct GainSearchSpec {
   double search_duration_s = 30.0;  // trials during the search (cheaper)...
   double final_duration_s = 60.0;   // ...and when the finalists are re-run
   std::size_t finalists = 3;        // best distinct search points re-run at final_duration_s
-  std::vector<double> check_phases_rad = {0.5, 1.5, 2.5, 3.5, 4.5};  // re-evaluation start phases,
+  std::vector<double> check_phases_rad = kCheckPhasesRad;  // re-evaluation start phases,
                                     // replacing each condition's own (conditions that differ only in
                                     // start phase are re-evaluated once)
   OptimizerOptions optimizer;       // budget, seed, threads, initial_points, ...

@@ -36,7 +36,7 @@ struct RecordSettings {
   std::uint64_t seed = 1;
   int threads = 0;
   double search_duration_s = 30.0, final_duration_s = 60.0, min_progress_mps = 0.01;
-  std::vector<double> check_phases = {0.5, 1.5, 2.5, 3.5, 4.5};
+  std::vector<double> check_phases = kCheckPhasesRad;
   bool quick = false;
   StudyStrategy strategy = StudyStrategy::fast;
 };

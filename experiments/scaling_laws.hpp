@@ -38,7 +38,7 @@ struct ScalingLawsSettings {
   std::vector<double> heldout = {1.125, 1.275, 1.425};
   double search_duration_s = 30.0, final_duration_s = 60.0;
   std::vector<double> search_phases = {0.0, 3.14159};  // both feet first: robust, not lucky, gains
-  std::vector<double> check_phases = {0.5, 1.5, 2.5, 3.5, 4.5};
+  std::vector<double> check_phases = kCheckPhasesRad;
   TrialSetup model;  // the model settings of the command line
   StudyStrategy strategy = StudyStrategy::fast;
   std::size_t patience = 1;  // fast: non-walking speeds in a row before a seed's chain stops
