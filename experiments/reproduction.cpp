@@ -45,6 +45,9 @@ std::vector<ExperimentSpec> load_specs(const std::string& specs_dir, const std::
 }
 
 void check_checkpoint_policy(const std::string& path, bool resume, bool force) {
+  // Under MPI only the writing rank decides: a slower rank would find the checkpoint that rank 0
+  // has just started. Rank 0's error ends every rank.
+  if (!this_process_writes()) return;
   std::error_code ec;
   if (!resume && !force && fs::exists(path, ec) && fs::file_size(path, ec) > 0)
     throw UsageError("checkpoint '" + path + "' exists (an interrupted run): continue it with --resume, or start over with --force");
