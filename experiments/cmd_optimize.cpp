@@ -20,7 +20,7 @@ namespace walker {
 
 namespace {
 
-const char* const kDefaultSpace = "B_ankle:0.001:3:log,B_knee:10:1000:log,B_ankle_bis:0.01:3:log";
+const char* const kDefaultSpace = kThreeGainSpace;
 
 // The condition lists, by their setting names: each takes one value or a list.
 const std::vector<std::string>& condition_lists() {

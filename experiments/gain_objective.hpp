@@ -41,6 +41,10 @@
 
 namespace walker {
 
+// The three gains of the thesis's speed experiments and their search ranges (optimize's
+// default space, the scaling laws' space).
+inline constexpr const char* kThreeGainSpace = "B_ankle:0.001:3:log,B_knee:10:1000:log,B_ankle_bis:0.01:3:log";
+
 // The start phases at which an optimum is re-evaluated (optimize, records, scaling-laws).
 inline const std::vector<double> kCheckPhasesRad = {0.5, 1.5, 2.5, 3.5, 4.5};
 

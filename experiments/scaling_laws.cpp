@@ -19,7 +19,7 @@
 namespace walker {
 
 const char* const kScalingGains[3] = {"B_ankle", "B_knee", "B_ankle_bis"};
-const char* const kScalingSpace = "B_ankle:0.001:3:log,B_knee:10:1000:log,B_ankle_bis:0.01:3:log";
+const char* const kScalingSpace = kThreeGainSpace;
 
 // Labelled as the thesis's wherever it is written.
 double thesis_scaling_gain(const std::string& g, double x) {
