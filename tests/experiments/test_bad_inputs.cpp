@@ -94,8 +94,10 @@ std::function<void(const fs::path&)> spec_edited(const std::function<void(ordere
 }
 
 // A finished quick run of the stand table with its checkpoint kept in {d}/out, then `edit`
-// applied to the checkpoint's text: the start of a --resume case.
-const char* kStandRun = "reproduce --quick --only static_foot_force_sum --replays none --no_figures --out {d}/out";
+// applied to the checkpoint's text: the start of a --resume case. One thread, so that the
+// checkpoint's records are in row order (with two, row 1 can finish first: seen in CI).
+const char* kStandRun =
+    "reproduce --quick --only static_foot_force_sum --replays none --no_figures --threads 1 --out {d}/out";
 std::function<void(const fs::path&)> checkpoint_edited(const std::function<std::string(std::string)>& edit) {
   return [=](const fs::path& d) {
     const auto o = run_walker(replace_all(kStandRun, "{d}", d.string()) + " --keep_checkpoint");
