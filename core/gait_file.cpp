@@ -1,5 +1,6 @@
 #include "core/gait_file.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
 
@@ -229,10 +230,7 @@ LearnedGait gait_from_json_text(const std::string& text, const std::string& sour
 }
 
 void write_gait_file(const LearnedGait& gait, const std::string& path) {
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("gait file '" + path + "': cannot open for writing");
-  out << gait_to_json_text(gait);
-  if (!out) throw std::runtime_error("gait file '" + path + "': write failed");
+  write_text_atomic(path, gait_to_json_text(gait));
 }
 
 LearnedGait read_gait_file(const std::string& path) {

@@ -1,6 +1,6 @@
 #include "core/svg_plot.hpp"
 
-#include "core/output_rank.hpp"
+#include "core/atomic_file.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -221,14 +221,6 @@ std::string render_svg_grid(const std::vector<PlotSpec>& plots, int columns, dou
   return svg_document(columns * panel_w_px, rows * panel_h_px, o.str());
 }
 
-void write_text_file(const std::string& path, const std::string& text) {
-  if (!this_process_writes()) return;  // an MPI worker rank: rank 0 writes
-  std::ofstream out(path, std::ios::binary);
-  if (!out) throw std::runtime_error("cannot open '" + path + "' for writing");
-  out << text;
-  if (!out) throw std::runtime_error("write failed: '" + path + "'");
-}
-
 void write_gait_figures(const LearnedGait& gait, const WalkCsv& csv, const std::string& out_dir) {
   const SteadyWalk walk = detect_steady_walk(csv);
   const GaitCycle cycle = average_cycle(csv, walk, 250);
@@ -269,10 +261,10 @@ void write_gait_figures(const LearnedGait& gait, const WalkCsv& csv, const std::
     }
     p.series.push_back(ref);
     p.series.push_back(cpg);
-    write_text_file(out_dir + "/gait_" + std::string(kDofThesisNames[k]) + ".svg", render_svg(p));
+    write_text_atomic(out_dir + "/gait_" + std::string(kDofThesisNames[k]) + ".svg", render_svg(p));
     panels.push_back(p);
   }
-  write_text_file(out_dir + "/gait_overview.svg", render_svg_grid(panels, 3));
+  write_text_atomic(out_dir + "/gait_overview.svg", render_svg_grid(panels, 3));
 
   // Fig. 3: right leg over the whole file, stride boundaries of the steady window.
   PlotSpec walk_plot;
@@ -293,7 +285,7 @@ void write_gait_figures(const LearnedGait& gait, const WalkCsv& csv, const std::
     }
     walk_plot.series.push_back(s);
   }
-  write_text_file(out_dir + "/walk_right_leg.svg", render_svg(walk_plot, 900, 420));
+  write_text_atomic(out_dir + "/walk_right_leg.svg", render_svg(walk_plot, 900, 420));
 }
 
 }  // namespace walker

@@ -40,8 +40,6 @@ std::string render_svg(const PlotSpec& plot, double width_px = 640.0, double hei
 std::string render_svg_grid(const std::vector<PlotSpec>& plots, int columns, double panel_w_px = 420.0,
                             double panel_h_px = 280.0);
 
-void write_text_file(const std::string& path, const std::string& text);  // throws std::runtime_error
-
 // Per DOF, learned (steady-state playback) vs reference over one step cycle
 // (thesis Fig. 4): out_dir/gait_<thesis name>.svg; all DOFs on one page:
 // out_dir/gait_overview.svg; and the right-leg reference over the whole file with

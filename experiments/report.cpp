@@ -5,6 +5,7 @@
 #include <limits>
 #include <sstream>
 
+#include "core/atomic_file.hpp"
 #include "core/svg_plot.hpp"
 #include "experiments/findings.hpp"
 #include "search/scaling_fit.hpp"
@@ -73,7 +74,7 @@ std::vector<std::string> write_report_figures(const TablesById& t, const std::st
     panels.push_back(p);
   }
   if (!panels.empty()) {
-    write_text_file(dir + "/walk_times.svg", render_svg_grid(panels, 3));
+    write_text_atomic(dir + "/walk_times.svg", render_svg_grid(panels, 3));
     files.push_back("walk_times.svg");
   }
   if (const ojson* s = table(t, "reduced_gravity")) {
@@ -87,7 +88,7 @@ std::vector<std::string> write_report_figures(const TablesById& t, const std::st
       sq.x.push_back(g), sq.y.push_back(1.3 * std::sqrt(g / 9.81));
     }
     p.series = {th, us, sq};
-    write_text_file(dir + "/reduced_gravity.svg", render_svg(p));
+    write_text_atomic(dir + "/reduced_gravity.svg", render_svg(p));
     files.push_back("reduced_gravity.svg");
   }
   if (const ojson* s = table(t, "turning")) {
@@ -99,7 +100,7 @@ std::vector<std::string> write_report_figures(const TablesById& t, const std::st
       if (row["compare"]["ours"].is_number()) us.x.push_back(ab), us.y.push_back(row["compare"]["ours"].get<double>());
     }
     p.series = {th, us};
-    write_text_file(dir + "/turning.svg", render_svg(p));
+    write_text_atomic(dir + "/turning.svg", render_svg(p));
     files.push_back("turning.svg");
   }
   return files;

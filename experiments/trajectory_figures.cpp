@@ -1,5 +1,6 @@
 #include "experiments/trajectory_figures.hpp"
 
+#include "core/atomic_file.hpp"
 #include "core/svg_plot.hpp"
 #include "sim/trial_setup.hpp"
 
@@ -66,7 +67,7 @@ std::vector<std::string> write_trajectory_figures(std::shared_ptr<const LearnedG
     RecordOptions record;
     record.record = true;
     const TrialResult r = run_trial(hoap2_model(), gait, s, record);
-    write_text_file(dir + "/" + ft.file,
+    write_text_atomic(dir + "/" + ft.file,
                     render_svg_grid({joint_plot(*r.recording, ft.dof, ft.title + ", speed 1.1"), beta_plot(*r.recording, ft.dof)},
                                     1, 900, 300));
     files.push_back(ft.file);

@@ -24,6 +24,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/atomic_file.hpp"
 #include "core/fingerprint.hpp"
 
 namespace walker {
@@ -78,15 +79,7 @@ void put_number(nlohmann::json& row, const std::string& key, double v);
 double get_number(const nlohmann::ordered_json& row, const std::string& key);
 double get_number(const nlohmann::json& row, const std::string& key);
 
-// Writes text to `path` atomically: to "<path>.tmp.<pid>.<n>" in the same
-// directory, flushed to disk (fsync), then renamed over `path`. Readers and a
-// crash see the old file or the new one, never a mix. The parent folder must exist
-// (a missing one is an error naming it: nothing is created). On failure removes the temporary file, leaves `path` untouched and
-// throws std::runtime_error naming `path`. (A process killed mid-write can leave a
-// stray *.tmp.* file beside the target, never a half-written target.)
-void write_text_atomic(const std::string& path, const std::string& text);
-
-// doc.dump(2) written atomically. Throws std::invalid_argument, naming the JSON
+// doc.dump(2) written atomically (write_text_atomic, core/atomic_file.hpp). Throws std::invalid_argument, naming the JSON
 // path, if the document holds a NaN or infinity (use put_number).
 void write_json_atomic(const std::string& path, const nlohmann::ordered_json& doc);
 

@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "core/output_rank.hpp"
+#include "core/atomic_file.hpp"
 #include "core/svg_plot.hpp"
 
 using namespace walker;
@@ -13,10 +14,10 @@ TEST(OutputRank, WritersSkipWhenThisProcessDoesNotWrite) {
   const auto path = std::filesystem::temp_directory_path() / "walker_output_rank_test.txt";
   std::filesystem::remove(path);
   set_this_process_writes(false);
-  write_text_file(path.string(), "x");
+  write_text_atomic(path.string(), "x");
   EXPECT_FALSE(std::filesystem::exists(path));
   set_this_process_writes(true);
-  write_text_file(path.string(), "x");
+  write_text_atomic(path.string(), "x");
   EXPECT_TRUE(std::filesystem::exists(path));
   std::filesystem::remove(path);
 }
