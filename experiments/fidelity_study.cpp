@@ -339,6 +339,7 @@ class StudyRunner {
       o.repeats = r_.quick ? 1 : study_.repeats;
       o.fragile_repeats = r_.quick ? 0 : study_.fragile_repeats;
       o.checkpoint_path = work_dir() + "/" + stage + ".checkpoint.jsonl";
+      o.keep_checkpoints = true;  // a resume of a later stage must not redo this one's fragile pass
       o.resume = r_.resume;
       o.progress_label = "fidelity " + stage;
       check_checkpoint_policy(o.checkpoint_path, r_.resume, r_.force);
@@ -465,7 +466,10 @@ class StudyRunner {
     std::vector<std::string> changes;
     std::vector<std::size_t> around = alternatives(chosen, sens, "sensitivity", &changes);
     run_stage("D_sensitivity", around, all);
-    for (const auto& c : checkpoints_) fs::remove(c);
+    for (const auto& c : checkpoints_) {
+      fs::remove(c);
+      fs::remove(c + ".fragile");
+    }
     return outcome(chosen, screened[0], judged, around, changes);
   }
 

@@ -162,6 +162,251 @@ ojson repeat_json(const Evaluation& e, double start_phase_rad, const std::string
   return r;
 }
 
+// Every job of a run, and the sweep row each is checkpointed under.
+struct JobList {
+  std::vector<Job> jobs;
+  std::vector<ParamRow> rows;
+  void add(Job job, ParamRow row) {
+    jobs.push_back(std::move(job));
+    rows.push_back(std::move(row));
+  }
+};
+
+ParamRow job_row(int spec, int row) {
+  ParamRow pr;
+  pr.values = {{"spec", static_cast<double>(spec)}, {"row", static_cast<double>(row)}};
+  return pr;
+}
+
+// 1. Every row (and grid point, and repeat) of every spec as jobs.
+JobList flatten(const std::vector<ExperimentSpec>& specs, const std::vector<std::vector<double>>& grids,
+                const TableRunOptions& o) {
+  JobList list;
+  for (size_t si = 0; si < specs.size(); ++si) {
+    const ExperimentSpec& s = specs[si];
+    const int repeats = repeats_for(s, o);
+    for (size_t ri = 0; ri < s.rows.size(); ++ri) {
+      Job job;
+      job.spec = static_cast<int>(si);
+      job.row = static_cast<int>(ri);
+      job.setup = row_setup(s, ri, o.model);
+      if (o.quick) job.setup.set("duration_s", std::min(job.setup.number("duration_s"), s.quick_duration_s));
+      ParamRow pr = job_row(job.spec, job.row);
+      for (const auto& v : s.rows[ri].values) pr.values.push_back(v);
+      if (s.kind == SpecKind::stand) {
+        job.stand = true;
+        job.pose_rad = walk_crouch_pose();
+        for (int d = 0; d < kDofCount; ++d)
+          if (s.rows[ri].pose_set[d]) job.pose_rad[d] = s.rows[ri].pose_rad[d];
+        job.stand_seconds = o.quick ? std::min(1.0, s.rows[ri].stand_seconds) : s.rows[ri].stand_seconds;
+        list.add(job, pr);
+      } else if (s.kind == SpecKind::best_frequency) {
+        for (size_t gi = 0; gi < grids[si].size(); ++gi) {
+          Job g = job;
+          g.grid = static_cast<int>(gi);
+          g.setup.set("speed", grids[si][gi]);
+          ParamRow gp = pr;
+          gp.values.push_back({"speed", grids[si][gi]});
+          list.add(g, gp);
+        }
+      } else {
+        for (int k = 0; k < repeats; ++k) {
+          Job rj = job;
+          rj.repeat = k;
+          rj.setup.set("start_phase_rad", job.setup.number("start_phase_rad") + 2.0 * M_PI * k / repeats);
+          ParamRow rp = pr;
+          rp.values.push_back({"start_phase_rad", rj.setup.number("start_phase_rad")});
+          list.add(rj, rp);
+        }
+      }
+    }
+  }
+  return list;
+}
+
+// 2b. The trials rows whose start phases disagree, again at the phases 2 pi j / F of a finer
+// grid that were not run yet.
+JobList fragile_jobs(const std::vector<ExperimentSpec>& specs, const std::vector<Job>& jobs,
+                     const std::vector<Evaluation>& results, const TableRunOptions& o) {
+  std::map<std::pair<int, int>, std::pair<int, int>> seen;  // (spec, row) -> (walking, total)
+  for (size_t k = 0; k < jobs.size(); ++k) {
+    if (specs[jobs[k].spec].kind != SpecKind::trials) continue;
+    auto& c = seen[{jobs[k].spec, jobs[k].row}];
+    c.first += results[k].status == "walking" ? 1 : 0;
+    ++c.second;
+  }
+  JobList extra;
+  for (const auto& [key, c] : seen) {
+    const int repeats = repeats_for(specs[key.first], o), F = o.fragile_repeats;
+    if (c.first == 0 || c.first == c.second || F <= repeats) continue;
+    TrialSetup base = row_setup(specs[key.first], key.second, o.model);
+    if (o.quick) base.set("duration_s", std::min(base.number("duration_s"), specs[key.first].quick_duration_s));
+    const double phase0 = base.number("start_phase_rad");
+    for (int j = 0; j < F; ++j) {
+      if ((j * repeats) % F == 0) continue;  // 2 pi j / F is one of the phases already run
+      Job x;
+      x.spec = key.first;
+      x.row = key.second;
+      x.repeat = repeats + j;
+      x.setup = base;
+      x.setup.set("start_phase_rad", phase0 + 2.0 * M_PI * j / F);
+      ParamRow pr = job_row(key.first, key.second);
+      pr.values.push_back({"start_phase_rad", x.setup.number("start_phase_rad")});
+      extra.add(std::move(x), std::move(pr));
+    }
+  }
+  return extra;
+}
+
+// A best_frequency row: every grid speed's outcome and the best of them.
+void fill_best_frequency_row(ojson& r, ojson& ours_value, const std::vector<double>& grid,
+                             const std::vector<size_t>& ks, const std::vector<Evaluation>& results) {
+  std::vector<const Evaluation*> evals;
+  for (size_t k : ks) evals.push_back(&results[k]);
+  const auto [best, best_i] = best_frequency(grid, evals);
+  ours_value = best_i >= 0 ? ojson(best) : ojson(nullptr);
+  ojson sweep = ojson::array();
+  for (size_t gi = 0; gi < grid.size(); ++gi) {
+    const Evaluation& e = *evals[gi];
+    sweep.push_back({{"speed", grid[gi]}, {"status", e.status}, {"walk_time_s", walk_time_cell(e)},
+                     {"tilt_roll_rms_rad", number_or_null(number_in(e.detail, "tilt_roll_rms_rad"))},
+                     {"tilt_pitch_rms_rad", number_or_null(number_in(e.detail, "tilt_pitch_rms_rad"))},
+                     {"distance_m", number_or_null(number_in(e.detail, "distance_m"))}});
+  }
+  r["sweep"] = sweep;
+  r["status"] = best_i >= 0 ? evals[best_i]->status : "none";
+}
+
+// A trials row: the median of the measure over the start phases ("inf" when the median trial
+// walks on), the share that walk on, and each repeat.
+void fill_trials_row(ojson& r, ojson& ours_value, const ExperimentSpec& s, double trial_duration,
+                     const std::vector<size_t>& ks, const std::vector<Job>& jobs, const std::vector<Evaluation>& results) {
+  std::vector<double> values;
+  int on = 0;
+  ojson reps = ojson::array();
+  for (size_t k : ks) {
+    const Evaluation& e = results[k];
+    const bool walking = e.status == "walking";
+    on += walking ? 1 : 0;
+    reps.push_back(repeat_json(e, jobs[k].setup.number("start_phase_rad"), s.measure));
+    const double v = s.measure == "walk_time_s" ? (walking ? trial_duration : e.score) : number_in(e.detail, s.measure);
+    if (std::isfinite(v)) values.push_back(v);
+  }
+  const Evaluation& e0 = results[ks.at(0)];
+  r["status"] = on * 2 > static_cast<int>(ks.size()) ? "walking" : e0.status == "walking" ? "fell" : e0.status;
+  r["walks_on_share"] = static_cast<double>(on) / static_cast<double>(ks.size());
+  r["repeats"] = reps;
+  r["result"] = e0.detail;
+  if (!values.empty()) {
+    const double m = median(values);
+    if (s.measure == "walk_time_s" && m >= trial_duration) ours_value = "inf";
+    else ours_value = m;
+  }
+}
+
+// The thesis's value beside ours, and what the table's agreement is computed from.
+struct Agreement {
+  std::vector<double> ours_v, thesis_v;
+  int both_walk_on_known = 0, agree_walk_on = 0;
+
+  void compare(ojson& r, const nlohmann::json& thesis_value, const ojson& ours_value, const std::string& measure,
+               double trial_duration) {
+    r["compare"] = {{"thesis", thesis_value}, {"ours", ours_value}};
+    if (measure == "walk_time_s" && (thesis_value.is_number() || thesis_value.is_string())) {
+      const bool thesis_on = thesis_value.is_string();
+      const bool ours_on = ours_value.is_string();
+      ++both_walk_on_known;
+      agree_walk_on += thesis_on == ours_on ? 1 : 0;
+      r["compare"]["agree_walks_on"] = thesis_on == ours_on;
+      // Ranks: "inf" as the trial length, which is above every fall.
+      thesis_v.push_back(as_number(thesis_value, 60.0));
+      ours_v.push_back(as_number(plain(ours_value), trial_duration));
+    } else {
+      const double tv = as_number(thesis_value, kNaN);
+      const double ov = as_number(plain(ours_value), kNaN);
+      if (std::isfinite(tv) && std::isfinite(ov)) {
+        thesis_v.push_back(tv);
+        ours_v.push_back(ov);
+        if (tv != 0.0) r["compare"]["ratio"] = ov / tv;
+      }
+    }
+  }
+
+  ojson to_json() const {
+    ojson agreement;
+    if (both_walk_on_known > 0) {
+      agreement["walks_on_agreement_share"] = static_cast<double>(agree_walk_on) / both_walk_on_known;
+      agreement["rows_compared"] = both_walk_on_known;
+    }
+    if (thesis_v.size() >= 3) {
+      put_number(agreement, "rank_correlation", spearman(ours_v, thesis_v));
+    } else {
+      agreement["rank_correlation"] = nullptr;
+      agreement["rank_correlation_status"] = "fewer than 3 rows";
+    }
+    return agreement;
+  }
+};
+
+// 3. One spec's table: its rows, ours beside the thesis's.
+ojson table_json(const ExperimentSpec& s, const nlohmann::json& thesis_tables, const std::vector<double>& grid,
+                 const std::vector<std::vector<size_t>>& jobs_of_row, const std::vector<Job>& jobs,
+                 const std::vector<Evaluation>& results, const TableRunOptions& o) {
+  const nlohmann::json* thesis = nullptr;
+  for (const auto& t : thesis_tables)
+    if (!s.thesis_table.empty() && t.at("id") == s.thesis_table) thesis = &t;
+  ojson table;
+  table["id"] = s.id;
+  table["title"] = s.title;
+  table["section"] = thesis ? thesis->value("section", "") : "";
+  table["kind"] = to_string(s.kind);
+  table["about"] = s.about;
+  table["assumptions"] = s.assumptions;
+  table["measure"] = s.measure;
+  if (!s.thesis_table.empty()) table["thesis"] = {{"table", s.thesis_table}, {"key", s.thesis_key}};
+  table["quick"] = o.quick;
+  table["repeats"] = s.kind == SpecKind::trials ? repeats_for(s, o) : 1;
+  table["swept"] = s.swept;
+  table["base"] = s.base;
+  ojson out_rows = ojson::array();
+  Agreement agreement;
+  for (size_t ri = 0; ri < s.rows.size(); ++ri) {
+    const SpecRow& row = s.rows[ri];
+    const std::vector<size_t>& ks = jobs_of_row[ri];
+    const Job& first = jobs[ks.at(0)];
+    ojson r;
+    r["row"] = ri;
+    r["label"] = row.label;
+    r["values"] = values_json(row);
+    // The exact setup of the row's first trial: walker run --config <table>#/rows/<i>/setup
+    // (the other repeats differ only in start_phase_rad, listed in "repeats").
+    r["setup"] = first.setup.to_json();
+    const nlohmann::json thesis_row = thesis && ri < thesis->at("rows").size() ? thesis->at("rows")[ri] : nlohmann::json();
+    if (thesis) r["thesis"] = thesis_row;
+    const nlohmann::json thesis_value = !row.thesis_value.is_null() ? row.thesis_value
+                                        : thesis_row.is_object() && thesis_row.contains(s.thesis_key) ? thesis_row[s.thesis_key]
+                                                                                                     : nlohmann::json();
+    ojson ours_value;
+    const double trial_duration = first.setup.number("duration_s");
+    r["trial_duration_s"] = trial_duration;
+    if (s.kind == SpecKind::best_frequency) {
+      fill_best_frequency_row(r, ours_value, grid, ks, results);
+    } else if (s.kind == SpecKind::stand) {
+      const Evaluation& e = results[ks.at(0)];
+      r["status"] = e.status;
+      r["result"] = e.detail;
+      if (e.detail.contains(s.measure)) ours_value = e.detail[s.measure];
+    } else {
+      fill_trials_row(r, ours_value, s, trial_duration, ks, jobs, results);
+    }
+    agreement.compare(r, thesis_value, ours_value, s.measure, trial_duration);
+    out_rows.push_back(r);
+  }
+  table["rows"] = out_rows;
+  table["agreement"] = agreement.to_json();
+  return table;
+}
+
 }  // namespace
 
 std::vector<std::string> idle_model_settings(const std::vector<ExperimentSpec>& specs, const TrialSetup& model) {
@@ -185,54 +430,11 @@ int repeats_for(const ExperimentSpec& spec, const TableRunOptions& o) {
 
 TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohmann::json& thesis_tables,
                           std::shared_ptr<const LearnedGait> gait, const TableRunOptions& o) {
-  // 1. Flatten every row (and grid point, and repeat) of every spec into jobs.
-  std::vector<Job> jobs;
-  std::vector<ParamRow> rows;
   std::vector<std::vector<double>> grids(specs.size());
-  for (size_t si = 0; si < specs.size(); ++si) {
-    const ExperimentSpec& s = specs[si];
-    const int repeats = repeats_for(s, o);
-    grids[si] = o.quick ? quick_grid(s.frequency_grid) : s.frequency_grid;
-    for (size_t ri = 0; ri < s.rows.size(); ++ri) {
-      Job job;
-      job.spec = static_cast<int>(si);
-      job.row = static_cast<int>(ri);
-      job.setup = row_setup(s, ri, o.model);
-      if (o.quick) job.setup.set("duration_s", std::min(job.setup.number("duration_s"), s.quick_duration_s));
-      ParamRow pr;
-      pr.values = {{"spec", static_cast<double>(si)}, {"row", static_cast<double>(ri)}};
-      for (const auto& v : s.rows[ri].values) pr.values.push_back(v);
-      if (s.kind == SpecKind::stand) {
-        job.stand = true;
-        job.pose_rad = walk_crouch_pose();
-        for (int d = 0; d < kDofCount; ++d)
-          if (s.rows[ri].pose_set[d]) job.pose_rad[d] = s.rows[ri].pose_rad[d];
-        job.stand_seconds = o.quick ? std::min(1.0, s.rows[ri].stand_seconds) : s.rows[ri].stand_seconds;
-        jobs.push_back(job);
-        rows.push_back(pr);
-      } else if (s.kind == SpecKind::best_frequency) {
-        for (size_t gi = 0; gi < grids[si].size(); ++gi) {
-          Job g = job;
-          g.grid = static_cast<int>(gi);
-          g.setup.set("speed", grids[si][gi]);
-          ParamRow gp = pr;
-          gp.values.push_back({"speed", grids[si][gi]});
-          jobs.push_back(g);
-          rows.push_back(gp);
-        }
-      } else {
-        for (int k = 0; k < repeats; ++k) {
-          Job rj = job;
-          rj.repeat = k;
-          rj.setup.set("start_phase_rad", job.setup.number("start_phase_rad") + 2.0 * M_PI * k / repeats);
-          ParamRow rp = pr;
-          rp.values.push_back({"start_phase_rad", rj.setup.number("start_phase_rad")});
-          jobs.push_back(rj);
-          rows.push_back(rp);
-        }
-      }
-    }
-  }
+  for (size_t si = 0; si < specs.size(); ++si)
+    grids[si] = o.quick ? quick_grid(specs[si].frequency_grid) : specs[si].frequency_grid;
+  JobList list = flatten(specs, grids, o);
+  std::vector<Job>& jobs = list.jobs;
 
   // 2. Evaluate in parallel (deterministic results, checkpointed).
   nlohmann::json spec_id = nlohmann::json::array();
@@ -255,63 +457,32 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   }
   const Hoap2Model& model = hoap2_model();
   const EvaluateFn fn = [&](const ParamRow&, std::size_t k) { return evaluate(jobs[k], model, gait); };
-  const RunResult run = run_rows(rows, fn, ro);
+  const RunResult run = run_rows(list.rows, fn, ro);
   if (progress) progress->finish();
   std::vector<Evaluation> results = run.results;
   std::size_t evaluated = run.evaluated, resumed = run.resumed;
   std::vector<std::string> warnings = run.warnings;
 
-  // 2b. Fragile rows (start phases disagree) again at the phases of a finer grid.
-  if (o.fragile_repeats > 0) {
-    std::vector<Job> extra;
-    std::vector<ParamRow> extra_rows;
-    std::map<std::pair<int, int>, std::pair<int, int>> seen;  // (spec, row) -> (walking, total)
-    for (size_t k = 0; k < jobs.size(); ++k) {
-      if (specs[jobs[k].spec].kind != SpecKind::trials) continue;
-      auto& c = seen[{jobs[k].spec, jobs[k].row}];
-      c.first += results[k].status == "walking" ? 1 : 0;
-      ++c.second;
+  // 2b. Fragile rows again, with a checkpoint of their own.
+  JobList extra = o.fragile_repeats > 0 ? fragile_jobs(specs, jobs, results, o) : JobList{};
+  if (!extra.jobs.empty()) {
+    std::vector<const TrialSetup*> extra_setups;
+    for (const Job& j : extra.jobs) extra_setups.push_back(&j.setup);
+    RunOptions eo = ro;
+    eo.checkpoint_path = o.checkpoint_path.empty() ? "" : o.checkpoint_path + ".fragile";
+    eo.identity = run_identity(*gait, extra_setups);
+    eo.check_record = record_check(extra.jobs);
+    eo.progress = nullptr;
+    const EvaluateFn efn = [&](const ParamRow&, std::size_t k) { return evaluate(extra.jobs[k], model, gait); };
+    const RunResult more = run_rows(extra.rows, efn, eo);
+    for (size_t k = 0; k < extra.jobs.size(); ++k) {
+      jobs.push_back(std::move(extra.jobs[k]));
+      results.push_back(more.results[k]);
     }
-    for (const auto& [key, c] : seen) {
-      const int repeats = repeats_for(specs[key.first], o), F = o.fragile_repeats;
-      if (c.first == 0 || c.first == c.second || F <= repeats) continue;
-      TrialSetup base = row_setup(specs[key.first], key.second, o.model);
-      if (o.quick) base.set("duration_s", std::min(base.number("duration_s"), specs[key.first].quick_duration_s));
-      const double phase0 = base.number("start_phase_rad");
-      for (int j = 0; j < F; ++j) {
-        if ((j * repeats) % F == 0) continue;  // 2 pi j / F is one of the phases already run
-        Job x;
-        x.spec = key.first;
-        x.row = key.second;
-        x.repeat = repeats + j;
-        x.setup = base;
-        x.setup.set("start_phase_rad", phase0 + 2.0 * M_PI * j / F);
-        ParamRow pr;
-        pr.values = {{"spec", static_cast<double>(key.first)}, {"row", static_cast<double>(key.second)},
-                     {"start_phase_rad", x.setup.number("start_phase_rad")}};
-        extra.push_back(std::move(x));
-        extra_rows.push_back(std::move(pr));
-      }
-    }
-    if (!extra.empty()) {
-      std::vector<const TrialSetup*> extra_setups;
-      for (const Job& j : extra) extra_setups.push_back(&j.setup);
-      RunOptions eo = ro;
-      eo.checkpoint_path = o.checkpoint_path.empty() ? "" : o.checkpoint_path + ".fragile";
-      eo.identity = run_identity(*gait, extra_setups);
-      eo.check_record = record_check(extra);
-      eo.progress = nullptr;
-      const EvaluateFn efn = [&](const ParamRow&, std::size_t k) { return evaluate(extra[k], model, gait); };
-      const RunResult more = run_rows(extra_rows, efn, eo);
-      for (size_t k = 0; k < extra.size(); ++k) {
-        jobs.push_back(std::move(extra[k]));
-        results.push_back(more.results[k]);
-      }
-      evaluated += more.evaluated;
-      resumed += more.resumed;
-      warnings.insert(warnings.end(), more.warnings.begin(), more.warnings.end());
-      if (!eo.checkpoint_path.empty() && !o.keep_checkpoints && this_process_writes()) std::remove(eo.checkpoint_path.c_str());  // complete: not needed again
-    }
+    evaluated += more.evaluated;
+    resumed += more.resumed;
+    warnings.insert(warnings.end(), more.warnings.begin(), more.warnings.end());
+    if (!eo.checkpoint_path.empty() && !o.keep_checkpoints && this_process_writes()) std::remove(eo.checkpoint_path.c_str());  // complete: not needed again
   }
 
   // 3. One table per spec: thesis row beside ours.
@@ -325,127 +496,8 @@ TableRunOutput run_tables(const std::vector<ExperimentSpec>& specs, const nlohma
   std::vector<std::vector<std::vector<size_t>>> by_row(specs.size());
   for (size_t si = 0; si < specs.size(); ++si) by_row[si].resize(specs[si].rows.size());
   for (size_t k = 0; k < jobs.size(); ++k) by_row[jobs[k].spec][jobs[k].row].push_back(k);
-
-  for (size_t si = 0; si < specs.size(); ++si) {
-    const ExperimentSpec& s = specs[si];
-    const nlohmann::json* thesis = nullptr;
-    for (const auto& t : thesis_tables)
-      if (!s.thesis_table.empty() && t.at("id") == s.thesis_table) thesis = &t;
-    ojson table;
-    table["id"] = s.id;
-    table["title"] = s.title;
-    table["section"] = thesis ? thesis->value("section", "") : "";
-    table["kind"] = to_string(s.kind);
-    table["about"] = s.about;
-    table["assumptions"] = s.assumptions;
-    table["measure"] = s.measure;
-    if (!s.thesis_table.empty()) table["thesis"] = {{"table", s.thesis_table}, {"key", s.thesis_key}};
-    table["quick"] = o.quick;
-    table["repeats"] = s.kind == SpecKind::trials ? repeats_for(s, o) : 1;
-    table["swept"] = s.swept;
-    table["base"] = s.base;
-    ojson out_rows = ojson::array();
-    std::vector<double> ours_v, thesis_v;
-    int both_walk_on_known = 0, agree_walk_on = 0;
-    for (size_t ri = 0; ri < s.rows.size(); ++ri) {
-      const SpecRow& row = s.rows[ri];
-      const std::vector<size_t>& ks = by_row[si][ri];
-      const Job& first = jobs[ks.at(0)];
-      ojson r;
-      r["row"] = ri;
-      r["label"] = row.label;
-      r["values"] = values_json(row);
-      // The exact setup of the row's first trial: walker run --config <table>#/rows/<i>/setup
-      // (the other repeats differ only in start_phase_rad, listed in "repeats").
-      r["setup"] = first.setup.to_json();
-      const nlohmann::json thesis_row = thesis && ri < thesis->at("rows").size() ? thesis->at("rows")[ri] : nlohmann::json();
-      if (thesis) r["thesis"] = thesis_row;
-      nlohmann::json thesis_value = !row.thesis_value.is_null() ? row.thesis_value
-                                    : thesis_row.is_object() && thesis_row.contains(s.thesis_key) ? thesis_row[s.thesis_key]
-                                                                                                 : nlohmann::json();
-      ojson ours_value;
-      const double trial_duration = first.setup.number("duration_s");
-      r["trial_duration_s"] = trial_duration;
-      if (s.kind == SpecKind::best_frequency) {
-        std::vector<const Evaluation*> evals;
-        for (size_t k : ks) evals.push_back(&results[k]);
-        const auto [best, best_i] = best_frequency(grids[si], evals);
-        ours_value = best_i >= 0 ? ojson(best) : ojson(nullptr);
-        ojson sweep = ojson::array();
-        for (size_t gi = 0; gi < grids[si].size(); ++gi) {
-          const Evaluation& e = *evals[gi];
-          sweep.push_back({{"speed", grids[si][gi]}, {"status", e.status}, {"walk_time_s", walk_time_cell(e)},
-                           {"tilt_roll_rms_rad", number_or_null(number_in(e.detail, "tilt_roll_rms_rad"))},
-                           {"tilt_pitch_rms_rad", number_or_null(number_in(e.detail, "tilt_pitch_rms_rad"))},
-                           {"distance_m", number_or_null(number_in(e.detail, "distance_m"))}});
-        }
-        r["sweep"] = sweep;
-        r["status"] = best_i >= 0 ? evals[best_i]->status : "none";
-      } else if (s.kind == SpecKind::stand) {
-        const Evaluation& e = results[ks.at(0)];
-        r["status"] = e.status;
-        r["result"] = e.detail;
-        if (e.detail.contains(s.measure)) ours_value = e.detail[s.measure];
-      } else {
-        // Median over the start phases; "inf" when the median trial walks on.
-        std::vector<double> values;
-        int on = 0;
-        ojson reps = ojson::array();
-        for (size_t k : ks) {
-          const Evaluation& e = results[k];
-          const bool walking = e.status == "walking";
-          on += walking ? 1 : 0;
-          reps.push_back(repeat_json(e, jobs[k].setup.number("start_phase_rad"), s.measure));
-          const double v = s.measure == "walk_time_s" ? (walking ? trial_duration : e.score) : number_in(e.detail, s.measure);
-          if (std::isfinite(v)) values.push_back(v);
-        }
-        const Evaluation& e0 = results[ks.at(0)];
-        r["status"] = on * 2 > static_cast<int>(ks.size()) ? "walking" : e0.status == "walking" ? "fell" : e0.status;
-        r["walks_on_share"] = static_cast<double>(on) / static_cast<double>(ks.size());
-        r["repeats"] = reps;
-        r["result"] = e0.detail;
-        if (!values.empty()) {
-          const double m = median(values);
-          if (s.measure == "walk_time_s" && m >= trial_duration) ours_value = "inf";
-          else ours_value = m;
-        }
-      }
-      r["compare"] = {{"thesis", thesis_value}, {"ours", ours_value}};
-      if (s.measure == "walk_time_s" && (thesis_value.is_number() || thesis_value.is_string())) {
-        const bool thesis_on = thesis_value.is_string();
-        const bool ours_on = ours_value.is_string();
-        ++both_walk_on_known;
-        agree_walk_on += thesis_on == ours_on ? 1 : 0;
-        r["compare"]["agree_walks_on"] = thesis_on == ours_on;
-        // Ranks: "inf" as the trial length, which is above every fall.
-        thesis_v.push_back(as_number(thesis_value, 60.0));
-        ours_v.push_back(as_number(plain(ours_value), trial_duration));
-      } else {
-        const double tv = as_number(thesis_value, kNaN);
-        const double ov = as_number(plain(ours_value), kNaN);
-        if (std::isfinite(tv) && std::isfinite(ov)) {
-          thesis_v.push_back(tv);
-          ours_v.push_back(ov);
-          if (tv != 0.0) r["compare"]["ratio"] = ov / tv;
-        }
-      }
-      out_rows.push_back(r);
-    }
-    table["rows"] = out_rows;
-    ojson agreement;
-    if (both_walk_on_known > 0) {
-      agreement["walks_on_agreement_share"] = static_cast<double>(agree_walk_on) / both_walk_on_known;
-      agreement["rows_compared"] = both_walk_on_known;
-    }
-    if (thesis_v.size() >= 3) {
-      put_number(agreement, "rank_correlation", spearman(ours_v, thesis_v));
-    } else {
-      agreement["rank_correlation"] = nullptr;
-      agreement["rank_correlation_status"] = "fewer than 3 rows";
-    }
-    table["agreement"] = agreement;
-    out.tables.push_back(table);
-  }
+  for (size_t si = 0; si < specs.size(); ++si)
+    out.tables.push_back(table_json(specs[si], thesis_tables, grids[si], by_row[si], jobs, results, o));
   return out;
 }
 

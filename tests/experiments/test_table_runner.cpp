@@ -4,6 +4,8 @@
 #include <filesystem>
 #include <fstream>
 
+#include <unistd.h>
+
 #include "experiments/table_runner.hpp"
 #include "core/gait_file.hpp"
 #include "search/trial_json.hpp"
@@ -86,4 +88,47 @@ TEST(TableRunner, TheModelUnderliesEveryRowAndEntersTheIdentity) {
   EXPECT_NE(x.identity.at("jobs"), y.identity.at("jobs"));
   EXPECT_EQ(x.identity.at("gait"), y.identity.at("gait"));
   EXPECT_EQ(x.identity.at("model"), y.identity.at("model"));
+}
+
+// A row whose start phases disagree runs again at the finer grid, with a checkpoint of its own
+// that keep_checkpoints keeps, so that a resume redoes neither pass (the fidelity study's stages
+// resume this way); without keep_checkpoints the finished fragile checkpoint goes.
+TEST(TableRunner, FragileRowsHaveAResumableCheckpointOfTheirOwn) {
+  // x1.3 with B_ankle 1/2: on the default model the third of three start phases falls at 5.5 s
+  // (results/speed_1.3_sagittal.json), the others walk on.
+  const ExperimentSpec s = spec_from(R"({
+    "id": "fragile", "kind": "trials", "assumptions": ["test"],
+    "base": {"condition": {"speed": 1.3, "duration_s": 8}, "reflexes": {"ankle": true, "knee": true, "sagittal": true},
+             "variants": {"ankle_variant": "eq17"}},
+    "rows": [{"B_ankle": 0.5, "B_knee": 200, "B_ankle_bis": 0.3333333333333333}]
+  })");
+  const auto dir = std::filesystem::temp_directory_path() / ("walker_test_fragile_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  TableRunOptions o;
+  o.threads = 2;
+  o.show_progress = false;
+  o.repeats = 3;
+  o.fragile_repeats = 6;
+  o.checkpoint_path = (dir / "t.checkpoint.jsonl").string();
+  o.keep_checkpoints = true;
+  const TableRunOutput first = run_tables({s}, nlohmann::json::array(), gait(), o);
+  const auto& row = first.tables[0]["rows"][0];
+  const double share = row["walks_on_share"].get<double>();
+  ASSERT_EQ(row["repeats"].size(), 6u) << "the row no longer disagrees across start phases (walks-on share " << share
+                                       << "): the test needs a fragile row of the default model";
+  EXPECT_EQ(first.evaluated, 6u);
+  EXPECT_TRUE(std::filesystem::exists(o.checkpoint_path + ".fragile"));
+
+  o.resume = true;
+  const TableRunOutput again = run_tables({s}, nlohmann::json::array(), gait(), o);
+  EXPECT_EQ(again.evaluated, 0u);
+  EXPECT_EQ(again.resumed, 6u);
+  EXPECT_EQ(again.tables[0]["rows"].dump(), first.tables[0]["rows"].dump());
+
+  o.resume = false;
+  o.keep_checkpoints = false;
+  run_tables({s}, nlohmann::json::array(), gait(), o);
+  EXPECT_FALSE(std::filesystem::exists(o.checkpoint_path + ".fragile"));
+  std::filesystem::remove_all(dir);
 }
