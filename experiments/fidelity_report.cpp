@@ -4,6 +4,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "experiments/failing_findings.hpp"
 #include "experiments/fidelity_study.hpp"
 #include "search/result_table.hpp"
 
@@ -98,6 +99,7 @@ std::string render_fidelity_section(const std::string& dir) {
   o << "### Each finding, and the models under which it holds\n\n| finding | chosen | baseline | holds under |\n|---|---|---|---|\n";
   std::map<std::string, std::vector<std::string>> holds_under;
   std::map<std::string, int> runs;
+  std::vector<std::pair<std::string, std::string>> failing;  // holds under no model
   for (const auto& m : f["models"])
     for (const auto& [fid, v] : m["findings"].items()) {
       ++runs[fid];
@@ -112,10 +114,12 @@ std::string render_fidelity_section(const std::string& dir) {
       << (under.empty() ? "none of the " + std::to_string(runs[fid]) + " models that ran it"
                         : std::to_string(holds_under[fid].size()) + " of " + std::to_string(runs[fid]) + ": " + under)
       << " |\n";
+    if (holds_under[fid].empty()) failing.emplace_back(fid, v["evidence"].get<std::string>());
   }
+  o << "\n" << render_failing_findings(failing, dir);
 
   // Sensitivity.
-  o << "\n### Sensitivity around the chosen model (one reading at a time)\n\n"
+  o << "### Sensitivity around the chosen model (one reading at a time)\n\n"
        "| change | findings flipped | calibration agreement change | held-out agreement change |\n|---|---|---|---|\n";
   for (const auto& s : f["sensitivity"]) {
     std::string flips;
