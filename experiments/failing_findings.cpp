@@ -52,21 +52,58 @@ double smallest_walking_gain(const std::vector<GainOutcome>& g) {
   return lo;
 }
 
-// "a – b" over the gains that walk on at every start phase, "(at some phases: c)" beside them.
+// The gains that walk on at every start phase as runs of neighbouring grid points ("a – b, c"),
+// then "(at some phases: d e)".
 std::string window_text(std::vector<GainOutcome> g) {
   std::sort(g.begin(), g.end(), [](const GainOutcome& a, const GainOutcome& b) { return a.B_ankle < b.B_ankle; });
-  std::vector<double> all, some;
-  for (const auto& x : g) {
-    if (x.walks_on_share >= 1.0) all.push_back(x.B_ankle);
-    else if (x.walks_on_share > 0.0) some.push_back(x.B_ankle);
+  std::string runs, some;
+  for (std::size_t i = 0; i < g.size(); ++i) {
+    if (g[i].walks_on_share < 1.0) {
+      if (g[i].walks_on_share > 0.0) some += " " + num(g[i].B_ankle);
+      continue;
+    }
+    std::size_t j = i;
+    while (j + 1 < g.size() && g[j + 1].walks_on_share >= 1.0) ++j;
+    runs += (runs.empty() ? "" : ", ") + num(g[i].B_ankle) + (j > i ? " – " + num(g[j].B_ankle) : "");
+    i = j;
   }
-  std::string s = all.empty() ? "none" : all.size() == 1 ? num(all[0]) : num(all.front()) + " – " + num(all.back());
-  if (!some.empty()) {
-    s += " (at some phases:";
-    for (double b : some) s += " " + num(b);
-    s += ")";
+  return (runs.empty() ? "none" : runs) + (some.empty() ? "" : " (at some phases:" + some + ")");
+}
+
+// One run of the diagnostic: the outcomes over B_ankle for each (speed, reflex set).
+struct GainWindows {
+  Windows windows;
+  std::vector<ReflexSet> sets;
+  std::vector<long> speeds;
+  double lowest = kInf, highest = -kInf;
+  int repeats = 3;
+  std::string model;  // the settings it ran on besides the defaults
+};
+
+GainWindows read_windows(const fs::path& path) {
+  const ojson w = read_json_file(path.string());
+  GainWindows g;
+  g.repeats = w.value("repeats", 3);
+  g.model = w.contains("model") && w["model"].is_string() ? w["model"].get<std::string>() : "the defaults";
+  for (const auto& r : w["rows"]) {
+    const ojson& v = r["values"];
+    const ReflexSet set{v.value("knee", false), v.value("sagittal", false)};
+    const long speed = speed_key(v.value("speed", 1.1));
+    const double b = v.value("B_ankle", kInf);
+    g.windows[{speed, set}].push_back({b, r.value("walks_on_share", 0.0)});
+    if (std::find(g.sets.begin(), g.sets.end(), set) == g.sets.end()) g.sets.push_back(set);
+    if (std::find(g.speeds.begin(), g.speeds.end(), speed) == g.speeds.end()) g.speeds.push_back(speed);
+    g.lowest = std::min(g.lowest, b);
+    g.highest = std::max(g.highest, b);
   }
-  return s;
+  std::sort(g.sets.begin(), g.sets.end());
+  std::sort(g.speeds.begin(), g.speeds.end());
+  return g;
+}
+
+std::string window_cell(const GainWindows& g, long speed, const ReflexSet& set) {
+  const auto it = g.windows.find({speed, set});
+  return it == g.windows.end() ? "–" : window_text(it->second);
 }
 
 // A row where the thesis walks on (walk time ∞) with the eq. 17 ankle reflex, on flat ground at
@@ -127,39 +164,23 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
     o << "(No eq. 17 gain-window diagnostic in " << dir << "/" << kWindowFile << ": `" << command << "` measures it.)\n\n";
     return o.str();
   }
-  const ojson w = read_json_file(window_path.string());
-  Windows windows;
-  std::vector<ReflexSet> sets;
-  std::vector<long> speeds;
-  double lowest = kInf, highest = -kInf;
-  for (const auto& r : w["rows"]) {
-    const ojson& v = r["values"];
-    const ReflexSet set{v.value("knee", false), v.value("sagittal", false)};
-    const long speed = speed_key(v.value("speed", 1.1));
-    const double b = v.value("B_ankle", kInf);
-    windows[{speed, set}].push_back({b, r.value("walks_on_share", 0.0)});
-    if (std::find(sets.begin(), sets.end(), set) == sets.end()) sets.push_back(set);
-    if (std::find(speeds.begin(), speeds.end(), speed) == speeds.end()) speeds.push_back(speed);
-    lowest = std::min(lowest, b);
-    highest = std::max(highest, b);
-  }
-  std::sort(sets.begin(), sets.end());
-  std::sort(speeds.begin(), speeds.end());
+  const GainWindows g = read_windows(window_path);
+  const Windows& windows = g.windows;
   const auto thesis = thesis_walking_rows(dir);
 
   o << "Where the eq. 17 ankle gain B_ankle walks on here at every start phase (the swept gains that do, B_ankle from "
-    << num(lowest) << " to " << num(highest) << " on a log grid, " << w.value("repeats", 3)
+    << num(g.lowest) << " to " << num(g.highest) << " on a log grid, " << g.repeats
     << " start phases, B_knee 200 and B_ankle_bis 1/3 where those reflexes are on; [" << kWindowFile << "]("
     << kWindowFile << "), `" << command << "`), beside the rows where the thesis walks on with that reflex on flat "
     << "ground (their B_ankle, reflexes, and whether they walk on here):\n\n| speed |";
-  for (const auto& s : sets) o << " " << s.name() << " |";
+  for (const auto& s : g.sets) o << " " << s.name() << " |";
   o << " the thesis's walks-on rows |\n|---|";
-  for (std::size_t k = 0; k < sets.size(); ++k) o << "---|";
+  for (std::size_t k = 0; k < g.sets.size(); ++k) o << "---|";
   o << "---|\n";
   int rows = 0, fall = 0, below = 0, nowhere = 0, untested = 0;
-  for (long speed : speeds) {
+  for (long speed : g.speeds) {
     o << "| x" << num(speed / 1000.0) << " |";
-    for (const auto& s : sets) o << " " << window_text(windows[{speed, s}]) << " |";
+    for (const auto& s : g.sets) o << " " << window_cell(g, speed, s) << " |";
     std::string th;
     const auto it = thesis.find(speed);
     if (it != thesis.end())
@@ -176,7 +197,7 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
     o << " " << (th.empty() ? "–" : th) << " |\n";
   }
   for (const auto& [speed, list] : thesis)
-    if (std::find(speeds.begin(), speeds.end(), speed) == speeds.end()) {
+    if (std::find(g.speeds.begin(), g.speeds.end(), speed) == g.speeds.end()) {
       rows += static_cast<int>(list.size());
       for (const auto& t : list) fall += !t.walks_here, untested += !t.walks_here;
     }
@@ -186,6 +207,27 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
     << " inside or above the window";
   if (untested > 0) o << ", " << untested << " at a speed or reflex set the diagnostic did not run";
   o << ".\n\n";
+
+  // The same diagnostic on other models (results/diagnostics/<name>/), for comparison.
+  std::vector<fs::path> others;
+  for (const auto& e : fs::directory_iterator(fs::path(dir) / "diagnostics"))
+    if (e.is_directory() && fs::exists(e.path() / "eq17_gain_window.json")) others.push_back(e.path());
+  std::sort(others.begin(), others.end());
+  for (const auto& other : others) {
+    const std::string rel = "diagnostics/" + other.filename().string() + "/eq17_gain_window.json";
+    const GainWindows h = read_windows(other / "eq17_gain_window.json");
+    o << "The same window on the model of [" << rel << "](" << rel << ") (" << h.model << "):\n\n| speed |";
+    for (const auto& s : h.sets) o << " " << s.name() << " |";
+    o << "\n|---|";
+    for (std::size_t k = 0; k < h.sets.size(); ++k) o << "---|";
+    o << "\n";
+    for (long speed : h.speeds) {
+      o << "| x" << num(speed / 1000.0) << " |";
+      for (const auto& s : h.sets) o << " " << window_cell(h, speed, s) << " |";
+      o << "\n";
+    }
+    o << "\n";
+  }
   return o.str();
 }
 

@@ -83,3 +83,20 @@ TEST(FailingFindings, WindowsBesideTheThesisRowsAndTheCounts) {
                           "diagnostic did not run."))
       << s;
 }
+
+TEST(FailingFindings, TheDiagnosticOnOtherModelsComesBeside) {
+  const Dir d;
+  const json window = {{"repeats", 3}, {"rows", {window_row(0.5, false, 1.2, 1.0), window_row(1.0, false, 1.2, 0.5)}}};
+  d.put("diagnostics/eq17_gain_window.json", window);
+  fs::create_directories(d.path / "diagnostics" / "webots_physics");
+  json other = window;
+  other["model"] = "physics webots";
+  other["rows"][0]["walks_on_share"] = 0.0;
+  d.put("diagnostics/webots_physics/eq17_gain_window.json", other);
+  const std::string s = render_failing_findings({{"f", "e"}}, d.path.string());
+  EXPECT_TRUE(contains(s, "| x1.2 | 0.5 (at some phases: 1) | – |")) << s;
+  EXPECT_TRUE(contains(s, "The same window on the model of [diagnostics/webots_physics/eq17_gain_window.json]"
+                          "(diagnostics/webots_physics/eq17_gain_window.json) (physics webots):\n\n| speed | ankle |\n"
+                          "|---|---|\n| x1.2 | none (at some phases: 1) |"))
+      << s;
+}
