@@ -1,6 +1,7 @@
 #include "search/distributed.hpp"
 
 #include <fcntl.h>
+#include <sched.h>
 #include <unistd.h>
 
 #include <chrono>
@@ -56,7 +57,7 @@ int g_rank = 0, g_size = 1;
 bool g_started = false;
 
 // Tags of the protocol of one collective call.
-constexpr int kHello = 1;    // worker -> 0: {threads, row count}
+constexpr int kHello = 1;    // worker -> 0: {threads, row count, CPUs it may run on}
 constexpr int kRequest = 2;  // worker thread -> 0: {position or -1, wall_s, result JSON}
 constexpr int kJob = 3;      // 0 -> worker thread: {position, row index} or {-1, -1} = stop
 constexpr int kDone = 4;     // 0 -> worker: status byte + the results as JSON
@@ -98,6 +99,31 @@ std::string encode_result(std::int64_t position, double wall_s, const std::strin
   std::memcpy(m.data(), &position, sizeof position);
   std::memcpy(m.data() + sizeof position, &wall_s, sizeof wall_s);
   return m + json;
+}
+
+// The CPUs this process may run on (its affinity mask); 0 when unknown. mpirun binds each
+// rank to one core by default, and then a rank's OpenMP threads share that core.
+std::int64_t affinity_cpus() {
+  cpu_set_t set;
+  CPU_ZERO(&set);
+  return ::sched_getaffinity(0, sizeof set, &set) == 0 ? CPU_COUNT(&set) : 0;
+}
+
+// Once per run, on rank 0: the ranks whose threads outnumber their CPUs.
+void warn_if_threads_share_cores(const std::string& crowded) {
+  static bool warned = false;
+  if (crowded.empty() || warned) return;
+  warned = true;
+  std::fprintf(stderr,
+               "walker: warning: %s: their threads share cores (mpirun binds each rank to one core by default); "
+               "run mpirun --bind-to none, or --map-by slot:PE=<threads>, to give each thread a core\n",
+               crowded.c_str());
+}
+
+std::string crowding(int rank, std::int64_t threads, std::int64_t cpus) {
+  if (cpus <= 0 || threads <= cpus) return "";
+  return "rank " + std::to_string(rank) + " runs " + std::to_string(threads) + " threads on " + std::to_string(cpus) +
+         (cpus == 1 ? " CPU" : " CPUs");
 }
 
 // Rank 0: hands out rows to the workers' threads and runs rows on its own threads too (its
@@ -142,11 +168,14 @@ std::vector<Evaluation> master(const std::vector<ParamRow>& rows, const std::vec
 
   int threads = 0;
   std::string mismatch;
+  std::string crowded = crowding(0, resolve_thread_count(options.threads), affinity_cpus());
   for (int r = 1; r < g_size; ++r) {
-    std::int64_t hello[2];
+    std::int64_t hello[3];
     MPI_Status st;
     const int src = wait_for(MPI_ANY_SOURCE, kHello, &st);
-    MPI_Recv(hello, 2, MPI_INT64_T, src, kHello, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    MPI_Recv(hello, 3, MPI_INT64_T, src, kHello, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+    const std::string c = crowding(src, hello[0], hello[2]);
+    if (!c.empty()) crowded += (crowded.empty() ? "" : ", ") + c;
     if (hello[1] != static_cast<std::int64_t>(rows.size()))
       mismatch = "rank " + std::to_string(src) + " built " + std::to_string(hello[1]) + " jobs where rank 0 has " +
                  std::to_string(rows.size()) + ": the ranks do not run the same command on the same inputs";
@@ -156,6 +185,7 @@ std::vector<Evaluation> master(const std::vector<ParamRow>& rows, const std::vec
     std::lock_guard<std::mutex> lock(mutex);
     failure = std::make_exception_ptr(std::runtime_error(mismatch));
   }
+  warn_if_threads_share_cores(crowded);
   int stopped = 0;
   while (stopped < threads) {
     int src = 0;
@@ -190,8 +220,8 @@ std::vector<Evaluation> master(const std::vector<ParamRow>& rows, const std::vec
 
 std::vector<Evaluation> worker(const std::vector<ParamRow>& rows, const EvaluateFn& fn, const ParallelOptions& options) {
   const int threads = resolve_thread_count(options.threads);
-  std::int64_t hello[2] = {threads, static_cast<std::int64_t>(rows.size())};
-  MPI_Send(hello, 2, MPI_INT64_T, 0, kHello, MPI_COMM_WORLD);
+  std::int64_t hello[3] = {threads, static_cast<std::int64_t>(rows.size()), affinity_cpus()};
+  MPI_Send(hello, 3, MPI_INT64_T, 0, kHello, MPI_COMM_WORLD);
   std::mutex mpi;  // MPI_THREAD_SERIALIZED: one thread in MPI at a time; a request and its reply together
 #pragma omp parallel num_threads(threads)
   {

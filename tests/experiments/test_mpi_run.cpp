@@ -24,8 +24,11 @@ namespace {
 
 const std::string kMpirun = std::string(WALKER_MPIEXEC) + " --allow-run-as-root --oversubscribe";
 
-Outcome run_mpi(int ranks, const std::string& args) {
-  FILE* p = popen((kMpirun + " -n " + std::to_string(ranks) + " " + WALKER_BINARY + " " + args + " 2>&1").c_str(), "r");
+Outcome run_mpi(int ranks, const std::string& args, const std::string& mpirun_options = "") {
+  FILE* p = popen((kMpirun + " " + mpirun_options + " -n " + std::to_string(ranks) + " " + WALKER_BINARY + " " + args +
+                   " 2>&1")
+                      .c_str(),
+                  "r");
   std::string out;
   char buf[4096];
   while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
@@ -99,6 +102,39 @@ TEST(MpiRun, OptimiseBatchesGiveTheLocalHistory) {
   const auto local = nlohmann::json::parse(a), mpi = nlohmann::json::parse(b);
   for (const char* key : {"history", "finalists", "best", "reevaluation", "best_setup"})
     EXPECT_EQ(local.at(key).dump(), mpi.at(key).dump()) << key;
+}
+
+// Whether `mpirun <options> -n 2` gives each rank a single CPU (a container may refuse binding).
+bool binds_to_one_cpu(const std::string& options) {
+  FILE* p = popen((kMpirun + " " + options + " -n 2 grep Cpus_allowed_list /proc/self/status 2>&1").c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  pclose(p);
+  int single = 0;
+  for (std::size_t at = out.find("Cpus_allowed_list:"); at != std::string::npos; at = out.find("Cpus_allowed_list:", at + 1)) {
+    const std::string list = out.substr(at + 18, out.find('\n', at) - at - 18);
+    single += list.find_first_of("-,") == std::string::npos ? 1 : 0;
+  }
+  return single == 2;
+}
+
+// mpirun binds each rank to one core by default: a rank's --threads then share it, which rank 0
+// names once (measured: 2 ranks x 2 threads as fast as 2 x 1 on 2 cores, experiments/CLUSTER.md).
+TEST(MpiRun, ThreadsThatShareACoreAreNamed) {
+  if (std::thread::hardware_concurrency() < 2) GTEST_SKIP() << "needs 2 CPUs";
+  if (!binds_to_one_cpu("--bind-to hwthread")) GTEST_SKIP() << "mpirun --bind-to hwthread does not bind here";
+  const fs::path d = walker::testing::fresh_dir("mpi_bind");
+  const std::string args = "reproduce --quick --no_figures --replays none --only turning --threads 2 --out ";
+  const Outcome bound = run_mpi(2, args + (d / "bound").string(), "--bind-to hwthread");
+  ASSERT_EQ(bound.code, 0) << bound.output;
+  EXPECT_NE(bound.output.find("rank 0 runs 2 threads on 1 CPU, rank 1 runs 2 threads on 1 CPU: their threads share "
+                              "cores"),
+            std::string::npos)
+      << bound.output;
+  const Outcome unbound = run_mpi(2, args + (d / "unbound").string(), "--bind-to none");
+  ASSERT_EQ(unbound.code, 0) << unbound.output;
+  EXPECT_EQ(unbound.output.find("share cores"), std::string::npos) << unbound.output;
 }
 
 TEST(MpiRun, KilledRankLeavesAResumableCheckpoint) {
