@@ -19,41 +19,16 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/temp_dir_test.hpp"
+
 namespace walker {
 namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-class AtomicFile : public ::testing::Test {
- protected:
-  fs::path dir = fs::temp_directory_path() / ("walker_test_atomic_" + std::to_string(::getpid()));
-  void SetUp() override {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override {
-    ::chmod(dir.c_str(), 0755);
-    fs::remove_all(dir);
-  }
-  // Files in `dir`, sorted: shows stray temporaries.
-  std::vector<std::string> listing() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
+using walker::testing::contains;
+using walker::testing::slurp;
+using AtomicFile = walker::testing::TempDirTest;
 
 TEST_F(AtomicFile, SuccessfulWriteReplacesTheFileAndLeavesNoTemporary) {
   const std::string path = (dir / "report.md").string();

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/temp_dir_test.hpp"
+
 #include "core/build_info.hpp"
 
 namespace walker {
@@ -28,36 +30,9 @@ std::uint64_t bits(double v) {
   return b;
 }
 
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-bool contains(const std::string& haystack, const std::string& needle) {
-  return haystack.find(needle) != std::string::npos;
-}
-
-class TableFiles : public ::testing::Test {
- protected:
-  fs::path dir = fs::temp_directory_path() / ("walker_test_table_" + std::to_string(::getpid()));
-  void SetUp() override {
-    fs::remove_all(dir);
-    fs::create_directories(dir);
-  }
-  void TearDown() override {
-    ::chmod(dir.c_str(), 0755);
-    fs::remove_all(dir);
-  }
-  // Files in `dir` other than the expected ones, e.g. stray temporaries.
-  std::vector<std::string> listing() const {
-    std::vector<std::string> names;
-    for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
-    std::sort(names.begin(), names.end());
-    return names;
-  }
-};
+using walker::testing::contains;
+using walker::testing::slurp;
+using TableFiles = walker::testing::TempDirTest;
 
 TEST_F(TableFiles, DoublesRoundTripBitExactThroughAFile) {
   const std::vector<double> values = {0.1,     1.0 / 3.0,  2.0 / 3.0, 1e-310,   5e-324, DBL_MIN, DBL_MAX, -DBL_MAX,
