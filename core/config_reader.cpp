@@ -1,11 +1,12 @@
 #include "core/config_reader.hpp"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <set>
 #include <sstream>
+
+#include "core/number_format.hpp"
 
 namespace walker {
 namespace {
@@ -18,13 +19,6 @@ std::string join_path(const std::string& prefix, const std::string& key) {
 
 std::string index_path(const std::string& prefix, std::size_t i) {
   return prefix + "[" + std::to_string(i) + "]";
-}
-
-// Shortest text that reads back as the same double ("0.1", "1e-05", "inf").
-std::string format_number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
 }
 
 // "string \"nan\"", "boolean true", ...: what was found instead, kept short.
@@ -217,11 +211,11 @@ double ConfigReader::checked_number(const json& v, const std::string& path, doub
   const double x = v.get<double>();
   // A parsed file cannot hold NaN or inf (the parser rejects 1e999), but a document
   // built in code can.
-  if (!std::isfinite(x)) throw ConfigError(file_, path, "non-finite number " + format_number(x));
+  if (!std::isfinite(x)) throw ConfigError(file_, path, "non-finite number " + shortest_text(x));
   if (x < min_value || x > max_value) {
     throw ConfigError(file_, path,
-                      "value " + format_number(x) + " is out of range [" + format_number(min_value) + ", " +
-                          format_number(max_value) + "]" + (unit.empty() ? "" : " " + unit));
+                      "value " + shortest_text(x) + " is out of range [" + shortest_text(min_value) + ", " +
+                          shortest_text(max_value) + "]" + (unit.empty() ? "" : " " + unit));
   }
   return x;
 }
@@ -240,7 +234,7 @@ int ConfigReader::integer(const std::string& key, int default_value, int min_val
   const json* v = take(key);
   if (!v) return default_value;
   const double x = checked_number(*v, path_of(key), min_value, max_value, "");
-  if (std::floor(x) != x) fail(key, "expected a whole number, got " + format_number(x));
+  if (std::floor(x) != x) fail(key, "expected a whole number, got " + shortest_text(x));
   return static_cast<int>(x);
 }
 

@@ -1,18 +1,11 @@
 #include "core/param_spec.hpp"
 
 #include <algorithm>
-#include <charconv>
+
+#include "core/number_format.hpp"
 
 namespace walker {
 namespace {
-
-// Shortest text that reads back as the same double, so --help shows exactly the
-// default the code uses ("0.1", not "0.10000000000000001"; "inf" for no bound).
-std::string format_number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
 
 std::string pad(const std::string& s, std::size_t width) {
   return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
@@ -27,8 +20,8 @@ std::string format_param_help(const ParamSpecList& specs) {
   std::vector<Row> rows;
   std::size_t name_w = 0, unit_w = 0, default_w = 0, range_w = 0;
   for (const auto& s : specs) {
-    Row r{s.name, "[" + s.unit + "]", format_number(s.default_value),
-          "[" + format_number(s.min_value) + ", " + format_number(s.max_value) + "]", s.help};
+    Row r{s.name, "[" + s.unit + "]", shortest_text(s.default_value),
+          "[" + shortest_text(s.min_value) + ", " + shortest_text(s.max_value) + "]", s.help};
     name_w = std::max(name_w, r.name.size());
     unit_w = std::max(unit_w, r.unit.size());
     default_w = std::max(default_w, r.default_value.size());

@@ -1,7 +1,8 @@
 #include "core/setting.hpp"
 
 #include <algorithm>
-#include <charconv>
+
+#include "core/number_format.hpp"
 
 namespace walker {
 
@@ -54,15 +55,9 @@ std::string Setting::choice_list() const {
   return out;
 }
 
-std::string format_setting_number(double v) {
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
-
 std::string setting_value_text(const Setting& s, double value) {
   switch (s.kind) {
-    case SettingKind::number: return format_setting_number(value);
+    case SettingKind::number: return shortest_text(value);
     case SettingKind::flag: return value != 0.0 ? "true" : "false";
     case SettingKind::choice: {
       const auto i = static_cast<std::size_t>(value);
@@ -92,7 +87,7 @@ std::string format_setting_help(const SettingList& settings) {
     r.unit = "[" + s.unit + "]";
     r.default_value = setting_value_text(s, s.default_value);
     if (s.kind == SettingKind::number)
-      r.range = "[" + format_setting_number(s.min_value) + ", " + format_setting_number(s.max_value) + "]";
+      r.range = "[" + shortest_text(s.min_value) + ", " + shortest_text(s.max_value) + "]";
     else if (s.kind == SettingKind::choice)
       r.range = s.choice_list();
     r.help = s.help + (s.owner.empty() || s.kind == SettingKind::flag ? "" : " (needs --" + s.owner + ")");

@@ -63,9 +63,6 @@ struct Setting {
 
 using SettingList = std::vector<Setting>;
 
-// Shortest text that reads back as the same double ("0.1", "1e-05").
-std::string format_setting_number(double v);
-
 // The value of `s` as text: the number, "true"/"false", or the choice name.
 std::string setting_value_text(const Setting& s, double value);
 

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/number_format.hpp"
+
 namespace walker {
 
 namespace {
@@ -91,17 +93,17 @@ void SettingValues::set(std::string_view name, double v) {
   switch (s.kind) {
     case SettingKind::number:
       if (v < s.min_value || v > s.max_value)
-        throw bad(name, "value " + format_setting_number(v) + " is out of range [" + format_setting_number(s.min_value) +
-                            ", " + format_setting_number(s.max_value) + "] " + s.unit);
-      if (s.integer && std::floor(v) != v) throw bad(name, "expected a whole number, got " + format_setting_number(v));
+        throw bad(name, "value " + shortest_text(v) + " is out of range [" + shortest_text(s.min_value) +
+                            ", " + shortest_text(s.max_value) + "] " + s.unit);
+      if (s.integer && std::floor(v) != v) throw bad(name, "expected a whole number, got " + shortest_text(v));
       break;
     case SettingKind::flag:
-      if (v != 0.0 && v != 1.0) throw bad(name, "a switch is 0 or 1, got " + format_setting_number(v));
+      if (v != 0.0 && v != 1.0) throw bad(name, "a switch is 0 or 1, got " + shortest_text(v));
       break;
     case SettingKind::choice:
       if (std::floor(v) != v || v < 0 || v > s.max_value)
-        throw bad(name, "choice index " + format_setting_number(v) + " is not one of 0.." +
-                            format_setting_number(s.max_value) + " (" + s.choice_list() + ")");
+        throw bad(name, "choice index " + shortest_text(v) + " is not one of 0.." +
+                            shortest_text(s.max_value) + " (" + s.choice_list() + ")");
       break;
   }
   values_[i] = v;

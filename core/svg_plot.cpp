@@ -1,7 +1,5 @@
 #include "core/svg_plot.hpp"
 
-#include "core/atomic_file.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -10,8 +8,10 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/atomic_file.hpp"
 #include "core/gait_file.hpp"
 #include "core/gait_learning.hpp"
+#include "core/number_format.hpp"
 #include "core/walk_csv.hpp"
 
 namespace walker {
@@ -30,13 +30,6 @@ std::string escape(const std::string& s) {
     else out += c;
   }
   return out;
-}
-
-// Fixed formatting (no locale, no stream state): same numbers, same bytes.
-std::string num(double v, int decimals = 2) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
 }
 
 // Ticks at 1, 2 or 5 x 10^k covering [lo, hi] with about `target` intervals.
@@ -63,12 +56,6 @@ std::vector<double> log_ticks(double lo, double hi) {
       if (v >= lo * (1 - 1e-9) && v <= hi * (1 + 1e-9)) t.push_back(v);
     }
   return t;
-}
-
-std::string tick_text(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
 }
 
 void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy, double w, double h) {
@@ -107,52 +94,52 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
   };
   auto Y = [&](double v) { return top + (ymax - v) / (ymax - ymin) * ph; };
 
-  o << "<g transform=\"translate(" << num(ox) << "," << num(oy) << ")\" font-family=\"sans-serif\">\n";
+  o << "<g transform=\"translate(" << fixed_text(ox) << "," << fixed_text(oy) << ")\" font-family=\"sans-serif\">\n";
   if (!p.title.empty())
-    o << "<text x=\"" << num(left + pw / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">"
+    o << "<text x=\"" << fixed_text(left + pw / 2) << "\" y=\"20\" text-anchor=\"middle\" font-size=\"14\">"
       << escape(p.title) << "</text>\n";
   if (!p.note.empty())
-    o << "<text x=\"" << num(left + pw / 2) << "\" y=\"" << num(top - 6) << "\" text-anchor=\"middle\" font-size=\"12\" "
+    o << "<text x=\"" << fixed_text(left + pw / 2) << "\" y=\"" << fixed_text(top - 6) << "\" text-anchor=\"middle\" font-size=\"12\" "
       << "fill=\"#b22222\">" << escape(p.note) << "</text>\n";
-  o << "<rect x=\"" << num(left) << "\" y=\"" << num(top) << "\" width=\"" << num(pw) << "\" height=\"" << num(ph)
+  o << "<rect x=\"" << fixed_text(left) << "\" y=\"" << fixed_text(top) << "\" width=\"" << fixed_text(pw) << "\" height=\"" << fixed_text(ph)
     << "\" fill=\"none\" stroke=\"#000\"/>\n";
   for (double t : xt) {
-    o << "<line x1=\"" << num(X(t)) << "\" y1=\"" << num(top + ph) << "\" x2=\"" << num(X(t)) << "\" y2=\""
-      << num(top + ph + 5) << "\" stroke=\"#000\"/>";
-    o << "<text x=\"" << num(X(t)) << "\" y=\"" << num(top + ph + 18) << "\" text-anchor=\"middle\" font-size=\"11\">"
-      << (p.log_x ? tick_text(t) : num(t, xdec)) << "</text>\n";
+    o << "<line x1=\"" << fixed_text(X(t)) << "\" y1=\"" << fixed_text(top + ph) << "\" x2=\"" << fixed_text(X(t)) << "\" y2=\""
+      << fixed_text(top + ph + 5) << "\" stroke=\"#000\"/>";
+    o << "<text x=\"" << fixed_text(X(t)) << "\" y=\"" << fixed_text(top + ph + 18) << "\" text-anchor=\"middle\" font-size=\"11\">"
+      << (p.log_x ? significant_text(t, 6) : fixed_text(t, xdec)) << "</text>\n";
   }
   for (double t : yt) {
-    o << "<line x1=\"" << num(left - 5) << "\" y1=\"" << num(Y(t)) << "\" x2=\"" << num(left + pw) << "\" y2=\""
-      << num(Y(t)) << "\" stroke=\"#ddd\"/>";
-    o << "<text x=\"" << num(left - 8) << "\" y=\"" << num(Y(t) + 4) << "\" text-anchor=\"end\" font-size=\"11\">"
-      << num(t, ydec) << "</text>\n";
+    o << "<line x1=\"" << fixed_text(left - 5) << "\" y1=\"" << fixed_text(Y(t)) << "\" x2=\"" << fixed_text(left + pw) << "\" y2=\""
+      << fixed_text(Y(t)) << "\" stroke=\"#ddd\"/>";
+    o << "<text x=\"" << fixed_text(left - 8) << "\" y=\"" << fixed_text(Y(t) + 4) << "\" text-anchor=\"end\" font-size=\"11\">"
+      << fixed_text(t, ydec) << "</text>\n";
   }
-  o << "<text x=\"" << num(left + pw / 2) << "\" y=\"" << num(top + ph + 38) << "\" text-anchor=\"middle\" font-size=\"12\">"
+  o << "<text x=\"" << fixed_text(left + pw / 2) << "\" y=\"" << fixed_text(top + ph + 38) << "\" text-anchor=\"middle\" font-size=\"12\">"
     << escape(p.x_label) << "</text>\n";
-  o << "<text transform=\"translate(14," << num(top + ph / 2) << ") rotate(-90)\" text-anchor=\"middle\" "
+  o << "<text transform=\"translate(14," << fixed_text(top + ph / 2) << ") rotate(-90)\" text-anchor=\"middle\" "
     << "font-size=\"12\">" << escape(p.y_label) << "</text>\n";
   for (double v : p.vertical_lines_x)
     if (v >= xmin && v <= xmax)
-      o << "<line x1=\"" << num(X(v)) << "\" y1=\"" << num(top) << "\" x2=\"" << num(X(v)) << "\" y2=\""
-        << num(top + ph) << "\" stroke=\"#888\" stroke-dasharray=\"4,3\"/>\n";
+      o << "<line x1=\"" << fixed_text(X(v)) << "\" y1=\"" << fixed_text(top) << "\" x2=\"" << fixed_text(X(v)) << "\" y2=\""
+        << fixed_text(top + ph) << "\" stroke=\"#888\" stroke-dasharray=\"4,3\"/>\n";
   auto marker = [&](const PlotSeries& s, double x, double y) {
     if (s.marker == "circle" || s.marker == "ring")
-      o << "<circle cx=\"" << num(x) << "\" cy=\"" << num(y) << "\" r=\"4\" stroke=\"" << escape(s.color)
+      o << "<circle cx=\"" << fixed_text(x) << "\" cy=\"" << fixed_text(y) << "\" r=\"4\" stroke=\"" << escape(s.color)
         << "\" stroke-width=\"1.5\" fill=\"" << (s.marker == "circle" ? escape(s.color) : std::string("#fff")) << "\"/>";
     else if (s.marker == "triangle")
-      o << "<polygon points=\"" << num(x) << "," << num(y - 5) << " " << num(x - 4.5) << "," << num(y + 3.5) << " "
-        << num(x + 4.5) << "," << num(y + 3.5) << "\" fill=\"" << escape(s.color) << "\"/>";
+      o << "<polygon points=\"" << fixed_text(x) << "," << fixed_text(y - 5) << " " << fixed_text(x - 4.5) << "," << fixed_text(y + 3.5) << " "
+        << fixed_text(x + 4.5) << "," << fixed_text(y + 3.5) << "\" fill=\"" << escape(s.color) << "\"/>";
   };
   for (const PlotSeries& s : p.series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
     if (s.line) {
-      o << "<polyline fill=\"none\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << num(s.width_px, 1) << "\""
+      o << "<polyline fill=\"none\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << fixed_text(s.width_px, 1) << "\""
         << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
       bool first = true;
       for (std::size_t i = 0; i < n; ++i) {
         if (p.log_x && !(s.x[i] > 0)) continue;
-        o << (first ? "" : " ") << num(X(s.x[i])) << "," << num(Y(s.y[i]));
+        o << (first ? "" : " ") << fixed_text(X(s.x[i])) << "," << fixed_text(Y(s.y[i]));
         first = false;
       }
       o << "\"/>\n";
@@ -170,11 +157,11 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
       if (s.label.empty()) continue;
       const double lx = left + (k % columns) * (pw / columns), ly = top + ph + 56 + 16.0 * (k / columns);
       if (s.line)
-        o << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(lx + 22) << "\" y2=\"" << num(ly - 4)
-          << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << num(s.width_px, 1) << "\""
+        o << "<line x1=\"" << fixed_text(lx) << "\" y1=\"" << fixed_text(ly - 4) << "\" x2=\"" << fixed_text(lx + 22) << "\" y2=\"" << fixed_text(ly - 4)
+          << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << fixed_text(s.width_px, 1) << "\""
           << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>";
       if (!s.marker.empty()) marker(s, lx + 11, ly - 4);
-      o << "<text x=\"" << num(lx + 28) << "\" y=\"" << num(ly) << "\" font-size=\"11\">" << escape(s.label) << "</text>\n";
+      o << "<text x=\"" << fixed_text(lx + 28) << "\" y=\"" << fixed_text(ly) << "\" font-size=\"11\">" << escape(s.label) << "</text>\n";
       ++k;
     }
     o << "</g>\n";
@@ -183,15 +170,15 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
   // Legend, top right, on a white box so it stays readable over the lines.
   const double lx = left + pw - 150;
   if (entries > 0)
-    o << "<rect x=\"" << num(lx - 6) << "\" y=\"" << num(top + 4) << "\" width=\"150\" height=\""
-      << num(15.0 * entries + 6) << "\" fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n";
+    o << "<rect x=\"" << fixed_text(lx - 6) << "\" y=\"" << fixed_text(top + 4) << "\" width=\"150\" height=\""
+      << fixed_text(15.0 * entries + 6) << "\" fill=\"#fff\" fill-opacity=\"0.85\" stroke=\"#ccc\"/>\n";
   double ly = top + 16;
   for (const PlotSeries& s : p.series) {
     if (s.label.empty()) continue;
-    o << "<line x1=\"" << num(lx) << "\" y1=\"" << num(ly - 4) << "\" x2=\"" << num(lx + 22) << "\" y2=\""
-      << num(ly - 4) << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << num(s.width_px, 1) << "\""
+    o << "<line x1=\"" << fixed_text(lx) << "\" y1=\"" << fixed_text(ly - 4) << "\" x2=\"" << fixed_text(lx + 22) << "\" y2=\""
+      << fixed_text(ly - 4) << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << fixed_text(s.width_px, 1) << "\""
       << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>";
-    o << "<text x=\"" << num(lx + 28) << "\" y=\"" << num(ly) << "\" font-size=\"11\">" << escape(s.label)
+    o << "<text x=\"" << fixed_text(lx + 28) << "\" y=\"" << fixed_text(ly) << "\" font-size=\"11\">" << escape(s.label)
       << "</text>\n";
     ly += 15;
   }
@@ -199,8 +186,8 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
 }
 
 std::string svg_document(double w, double h, const std::string& body) {
-  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + num(w, 0) +
-         "\" height=\"" + num(h, 0) + "\" viewBox=\"0 0 " + num(w, 0) + " " + num(h, 0) +
+  return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + fixed_text(w, 0) +
+         "\" height=\"" + fixed_text(h, 0) + "\" viewBox=\"0 0 " + fixed_text(w, 0) + " " + fixed_text(h, 0) +
          "\">\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n" + body + "</svg>\n";
 }
 
@@ -231,7 +218,7 @@ void write_gait_figures(const LearnedGait& gait, const WalkCsv& csv, const std::
     const Dof d = static_cast<Dof>(k);
     PlotSpec p;
     p.title = std::string(kDofThesisNames[k]) + " (" + std::string(kDofMotorNames[k]) + "), RMS " +
-              num(cycle_rms_error_deg(gait.dofs[k], cycle.angle_rad[k]), 2) + " deg";
+              fixed_text(cycle_rms_error_deg(gait.dofs[k], cycle.angle_rad[k]), 2) + " deg";
     p.x_label = "time in step cycle [s]";
     p.y_label = "angle [deg]";
     // Every stride of the window, thin, then the average and the learned output.

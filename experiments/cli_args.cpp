@@ -5,18 +5,20 @@
 #include <iomanip>
 #include <sstream>
 
+#include "core/number_format.hpp"
+
 namespace walker {
 
 OptionSpec OptionSpec::flag(std::string name, std::string help) {
-  return {std::move(name), Kind::flag, "", "off", 0, 0, std::move(help)};
+  return {std::move(name), Kind::flag, "", "off", 0, 0, std::move(help), false, {}};
 }
 
 OptionSpec OptionSpec::text(std::string name, std::string default_text, std::string help) {
-  return {std::move(name), Kind::text, "", std::move(default_text), 0, 0, std::move(help)};
+  return {std::move(name), Kind::text, "", std::move(default_text), 0, 0, std::move(help), false, {}};
 }
 
 OptionSpec OptionSpec::number(const ParamSpec& p) {
-  return {p.name, Kind::number, p.unit, format_setting_number(p.default_value), p.min_value, p.max_value, p.help};
+  return {p.name, Kind::number, p.unit, shortest_text(p.default_value), p.min_value, p.max_value, p.help, false, {}};
 }
 
 OptionSpec OptionSpec::whole(const ParamSpec& p) {

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <limits>
 #include <map>
 #include <tuple>
 #include <sstream>
 
+#include "core/number_format.hpp"
 #include "search/result_table.hpp"
 
 namespace walker {
@@ -20,12 +20,6 @@ namespace fs = std::filesystem;
 
 constexpr const char* kWindowFile = "diagnostics/eq17_gain_window.json";
 constexpr double kInf = std::numeric_limits<double>::infinity();
-
-std::string num(double v) {
-  std::ostringstream o;
-  o << std::setprecision(3) << v;
-  return o.str();
-}
 
 // Speeds are written as 1.1, 1.2, ...: a key that groups rows of one speed.
 long speed_key(double speed) { return std::lround(speed * 1000.0); }
@@ -59,12 +53,12 @@ std::string window_text(std::vector<GainOutcome> g) {
   std::string runs, some;
   for (std::size_t i = 0; i < g.size(); ++i) {
     if (g[i].walks_on_share < 1.0) {
-      if (g[i].walks_on_share > 0.0) some += " " + num(g[i].B_ankle);
+      if (g[i].walks_on_share > 0.0) some += " " + significant_text(g[i].B_ankle);
       continue;
     }
     std::size_t j = i;
     while (j + 1 < g.size() && g[j + 1].walks_on_share >= 1.0) ++j;
-    runs += (runs.empty() ? "" : ", ") + num(g[i].B_ankle) + (j > i ? " – " + num(g[j].B_ankle) : "");
+    runs += (runs.empty() ? "" : ", ") + significant_text(g[i].B_ankle) + (j > i ? " – " + significant_text(g[j].B_ankle) : "");
     i = j;
   }
   return (runs.empty() ? "none" : runs) + (some.empty() ? "" : " (at some phases:" + some + ")");
@@ -169,7 +163,7 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
   const auto thesis = thesis_walking_rows(dir);
 
   o << "Where the eq. 17 ankle gain B_ankle walks on here at every start phase (the swept gains that do, B_ankle from "
-    << num(g.lowest) << " to " << num(g.highest) << " on a log grid, " << g.repeats
+    << significant_text(g.lowest) << " to " << significant_text(g.highest) << " on a log grid, " << g.repeats
     << " start phases, B_knee 200 and B_ankle_bis 1/3 where those reflexes are on; [" << kWindowFile << "]("
     << kWindowFile << "), `" << command << "`), beside the rows where the thesis walks on with that reflex on flat "
     << "ground (their B_ankle, reflexes, and whether they walk on here):\n\n| speed |";
@@ -179,13 +173,13 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
   o << "---|\n";
   int rows = 0, fall = 0, below = 0, nowhere = 0, untested = 0;
   for (long speed : g.speeds) {
-    o << "| x" << num(speed / 1000.0) << " |";
+    o << "| x" << significant_text(speed / 1000.0) << " |";
     for (const auto& s : g.sets) o << " " << window_cell(g, speed, s) << " |";
     std::string th;
     const auto it = thesis.find(speed);
     if (it != thesis.end())
       for (const auto& t : it->second) {
-        th += (th.empty() ? "" : "; ") + num(t.B_ankle) + " " + t.set.name() + (t.walks_here ? " walks" : " falls");
+        th += (th.empty() ? "" : "; ") + significant_text(t.B_ankle) + " " + t.set.name() + (t.walks_here ? " walks" : " falls");
         ++rows;
         if (t.walks_here) continue;
         ++fall;
@@ -222,7 +216,7 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
     for (std::size_t k = 0; k < h.sets.size(); ++k) o << "---|";
     o << "\n";
     for (long speed : h.speeds) {
-      o << "| x" << num(speed / 1000.0) << " |";
+      o << "| x" << significant_text(speed / 1000.0) << " |";
       for (const auto& s : h.sets) o << " " << window_cell(h, speed, s) << " |";
       o << "\n";
     }

@@ -1,9 +1,9 @@
 // The REPORT.md section of the fidelity study, from results/fidelity.json.
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <sstream>
 
+#include "core/number_format.hpp"
 #include "experiments/failing_findings.hpp"
 #include "experiments/fidelity_study.hpp"
 #include "search/result_table.hpp"
@@ -14,18 +14,7 @@ namespace {
 
 using ojson = nlohmann::ordered_json;
 
-std::string pct(double v) {
-  std::ostringstream o;
-  o << std::fixed << std::setprecision(0) << 100.0 * v << " %";
-  return o.str();
-}
-
-std::string num(double v, int precision = 3) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
+std::string pct(double v) { return fixed_text(100.0 * v, 0) + " %"; }
 
 // "a/b (x %)" or "–" when the group was not run.
 std::string ratio(const ojson& g, const char* part, const char* whole) {
@@ -55,7 +44,7 @@ std::string render_fidelity_section(const std::string& dir) {
   o << "## Fidelity: the model under which the thesis's findings hold\n\n";
   o << "Produced by `" << f.value("command", "walker fidelity") << "` from the design in "
     << "[experiments/studies/fidelity.json](../experiments/studies/fidelity.json): " << f["models"].size() << " models, "
-    << f.value("trials", 0) << " trials, " << num(f.value("wall_time_s", 0.0), 4) << " s of trials"
+    << f.value("trials", 0) << " trials, " << significant_text(f.value("wall_time_s", 0.0), 4) << " s of trials"
     << (f.value("quick", false) ? " (**--quick**: a smoke version, not a result)" : "") << ". Every row at "
     << f["design"].value("repeats", 3) << " start phases, rows whose phases disagree at "
     << f["design"].value("fragile_repeats", 6) << ".\n\n";
@@ -63,8 +52,8 @@ std::string render_fidelity_section(const std::string& dir) {
   for (const auto& a : f["design"].value("amendments", ojson::array()))
     o << "**Amendment to the design:** " << a.get<std::string>() << "\n\n";
   o << "**Chosen model:** " << chosen->value("label", "") << " (" << chosen->value("id", "") << ", S_cal "
-    << num(chosen->value("score", 0.0)) << "). Today's model before the study, " << baseline->value("label", "")
-    << ", scores S_cal " << num(baseline->value("score", 0.0)) << ".\n\n";
+    << significant_text(chosen->value("score", 0.0)) << "). Today's model before the study, " << baseline->value("label", "")
+    << ", scores S_cal " << significant_text(baseline->value("score", 0.0)) << ".\n\n";
 
   // The scores, calibration and held-out apart, against the goals.
   o << "| | model | calibration tables (2.5-3.5) | held-out tables (4.1-4.5) |\n|---|---|---|---|\n";
@@ -125,8 +114,8 @@ std::string render_fidelity_section(const std::string& dir) {
     std::string flips;
     for (const auto& x : s["findings_flipped"]) flips += (flips.empty() ? "" : ", ") + x.get<std::string>();
     o << "| " << s.value("change", "") << " | " << (flips.empty() ? "none" : flips) << " | "
-      << num(100 * s.value("calibration_agreement_delta", 0.0), 2) << " pp | "
-      << num(100 * s.value("heldout_agreement_delta", 0.0), 2) << " pp |\n";
+      << significant_text(100 * s.value("calibration_agreement_delta", 0.0), 2) << " pp | "
+      << significant_text(100 * s.value("heldout_agreement_delta", 0.0), 2) << " pp |\n";
   }
 
   // The whole matrix.
@@ -141,7 +130,7 @@ std::string render_fidelity_section(const std::string& dir) {
     o << "| " << m->value("id", "") << " | " << m->value("stage", "") << " | "
       << (m->contains("change") ? (*m)["parent"].get<std::string>() + " + " + (*m)["change"].get<std::string>()
                                 : m->value("label", ""))
-      << " | " << num(m->value("score", 0.0)) << " | "
+      << " | " << significant_text(m->value("score", 0.0)) << " | "
       << ratio((*m)["calibration"], "ours_walk_on_of_those", "thesis_walks_on_rows") << " | "
       << ratio((*m)["calibration"], "rows_agree", "rows_compared") << " | "
       << ratio((*m)["calibration"], "findings_held", "findings") << " | "

@@ -12,6 +12,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "core/number_format.hpp"
 #include "search/distributed.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
@@ -24,12 +25,6 @@ namespace walker {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-std::string fmt(double v) {
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "%g", v);
-  return buf;
-}
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -87,13 +82,13 @@ double max_gain_score(const ScoreSettings& s) {
 std::string score_formula(const ScoreSettings& s) {
   const ScoreWeights& w = s.weights;
   const std::string S = "S = walk_time_s/duration_s";
-  const std::string R = "R = 1/(1 + (hypot(roll_rms, pitch_rms)/" + fmt(w.tilt_ref_rad) + " rad)^2)";
+  const std::string R = "R = 1/(1 + (hypot(roll_rms, pitch_rms)/" + significant_text(w.tilt_ref_rad, 6) + " rad)^2)";
   if (s.goal == ScoreGoal::walk)
-    return "score = S + " + fmt(w.distance) + " P + " + fmt(w.regularity) + " S R; " + S +
-           ", P = clamp(forward distance/(duration_s x " + fmt(w.v_ref_mps) + " m/s), 0, 1), " + R +
+    return "score = S + " + significant_text(w.distance, 6) + " P + " + significant_text(w.regularity, 6) + " S R; " + S +
+           ", P = clamp(forward distance/(duration_s x " + significant_text(w.v_ref_mps, 6) + " m/s), 0, 1), " + R +
            "; diverged = 0";
-  return "score = S + " + fmt(w.regularity) + " S R + " + fmt(w.turn) + " [walked all of duration_s] " +
-         fmt(w.turn_ref_m) + "/(" + fmt(w.turn_ref_m) + " + turn_radius_m); " + S + ", " + R +
+  return "score = S + " + significant_text(w.regularity, 6) + " S R + " + significant_text(w.turn, 6) + " [walked all of duration_s] " +
+         significant_text(w.turn_ref_m, 6) + "/(" + significant_text(w.turn_ref_m, 6) + " + turn_radius_m); " + S + ", " + R +
          "; no radius (|heading| <= 1 rad) = no turn term; diverged = 0";
 }
 
@@ -145,7 +140,7 @@ ParameterSpace parse_search_space(const std::string& text) {
     }
     if (!(d.lower < d.upper)) fail("lower must be below upper");
     if (d.lower < lo_allowed || d.upper > hi_allowed)
-      fail("bounds outside the allowed range [" + fmt(lo_allowed) + ", " + fmt(hi_allowed) + "]");
+      fail("bounds outside the allowed range [" + significant_text(lo_allowed, 6) + ", " + significant_text(hi_allowed, 6) + "]");
     if (d.scale == Scale::log && !(d.lower > 0.0)) fail("a log scale needs lower > 0");
     if (!seen.insert(d.name).second) fail("'" + d.name + "' appears twice");
     dims.push_back(d);

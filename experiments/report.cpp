@@ -1,11 +1,11 @@
 #include "experiments/report.hpp"
 
 #include <cmath>
-#include <iomanip>
 #include <limits>
 #include <sstream>
 
 #include "core/atomic_file.hpp"
+#include "core/number_format.hpp"
 #include "core/svg_plot.hpp"
 #include "experiments/findings.hpp"
 #include "search/scaling_fit.hpp"
@@ -20,11 +20,7 @@ using ojson = nlohmann::ordered_json;
 std::string cell(const ojson& v) {
   if (v.is_null()) return "–";
   if (v.is_string()) return v.get<std::string>() == "inf" ? "∞" : v.get<std::string>();
-  if (v.is_number_float()) {
-    std::ostringstream o;
-    o << std::setprecision(4) << v.get<double>();
-    return o.str();
-  }
+  if (v.is_number_float()) return significant_text(v.get<double>(), 4);
   return v.dump();
 }
 
@@ -35,20 +31,10 @@ double walk_value(const ojson& v, double inf_value = 60.0) {
   return kNaN;
 }
 
-
 const ojson* table(const TablesById& t, const std::string& id) {
   const auto it = t.find(id);
   return it == t.end() ? nullptr : &it->second;
 }
-
-
-std::string fmt(double v, int precision = 3) {
-  if (!std::isfinite(v)) return "–";
-  std::ostringstream o;
-  o << std::setprecision(precision) << v;
-  return o.str();
-}
-
 
 }  // namespace
 
@@ -150,7 +136,7 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
   o << "## Summary\n\n| table | section | rows | walks-on agreement | rank correlation |"
     << (beside ? " beside: walks-on agreement |" : "") << "\n|---|---|---|---|---|" << (beside ? "---|" : "") << "\n";
   auto share = [&](const ojson& a) {
-    return a.contains("walks_on_agreement_share") ? fmt(a["walks_on_agreement_share"].get<double>()) : std::string("–");
+    return a.contains("walks_on_agreement_share") ? significant_text(a["walks_on_agreement_share"].get<double>()) : std::string("–");
   };
   for (const auto& id : order) {
     const auto it = t.find(id);
@@ -203,13 +189,13 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
       if (!label.empty() && label != params) params = label + (params.empty() ? "" : ": " + params);
       o << "| " << row["row"] << " | " << (params.empty() ? "–" : params) << " | " << cell(row["compare"]["thesis"]) << " | "
         << cell(row["compare"]["ours"]) << " | "
-        << (row.contains("walks_on_share") ? fmt(row["walks_on_share"].get<double>() * row["repeats"].size(), 2) + "/" +
+        << (row.contains("walks_on_share") ? significant_text(row["walks_on_share"].get<double>() * row["repeats"].size(), 2) + "/" +
                                                  std::to_string(row["repeats"].size())
                                            : "–")
         << " | " << cell(row.value("status", ojson(""))) << " |" << (bt ? (beside_cell.empty() ? " – |" : beside_cell) : "") << "\n";
     }
     const ojson& a = tbl["agreement"];
-    o << "\nAgreement: walks-on " << (a.contains("walks_on_agreement_share") ? fmt(a["walks_on_agreement_share"].get<double>()) : "–")
+    o << "\nAgreement: walks-on " << (a.contains("walks_on_agreement_share") ? significant_text(a["walks_on_agreement_share"].get<double>()) : "–")
       << ", rank correlation " << cell(a.value("rank_correlation", ojson(nullptr))) << ".\n";
     for (const auto& r : tbl.value("replays", ojson::array()))
       o << "\nReplay: [row " << r["row"] << ", " << r.value("why", "") << "](" << r.value("file", "") << ") ("

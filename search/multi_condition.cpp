@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <stdexcept>
 
+#include "core/number_format.hpp"
 #include "search/parallel_evaluate.hpp"
 
 namespace walker {
@@ -103,9 +104,8 @@ BoundedEvaluateFn make_bounded_multi_condition_objective(EvaluateFn trial, std::
         out.score = options.aggregate == Aggregate::mean
                         ? (sum + left * options.min_condition_score) / static_cast<double>(K)
                         : std::min(worst, options.min_condition_score);
-        char bound[64];
-        std::snprintf(bound, sizeof bound, "%.6g", upper);
-        out.status = "stopped after condition " + std::to_string(k) + ": at most " + bound + " < incumbent";
+        out.status = "stopped after condition " + std::to_string(k) + ": at most " + significant_text(upper, 6) +
+                     " < incumbent";
         for (std::size_t j = k + 1; j < K; ++j)
           out.detail["conditions"].push_back(
               {{"condition", nlohmann::json::parse(conditions[j].to_json().dump())}, {"status", "not run"}});

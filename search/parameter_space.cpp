@@ -3,8 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <set>
-#include <sstream>
 #include <stdexcept>
+
+#include "core/number_format.hpp"
 
 namespace walker {
 namespace {
@@ -13,22 +14,15 @@ namespace {
 // rather than allocate for hours.
 constexpr std::size_t kMaxGridRows = 10'000'000;
 
-std::string num(double v) {
-  std::ostringstream s;
-  s.precision(17);
-  s << v;
-  return s.str();
-}
-
 std::invalid_argument dim_error(const std::string& name, const std::string& what) {
   return std::invalid_argument("dimension '" + name + "': " + what);
 }
 
 void check_in_bounds(const Dimension& d, double v, const std::string& where) {
-  if (!std::isfinite(v)) throw dim_error(d.name, where + "value " + num(v) + " is not finite");
+  if (!std::isfinite(v)) throw dim_error(d.name, where + "value " + shortest_text(v) + " is not finite");
   if (v < d.lower || v > d.upper)
-    throw dim_error(d.name, where + "value " + num(v) + " is outside [" + num(d.lower) + ", " +
-                                num(d.upper) + "]");
+    throw dim_error(d.name, where + "value " + shortest_text(v) + " is outside [" + shortest_text(d.lower) + ", " +
+                                shortest_text(d.upper) + "]");
 }
 
 }  // namespace
@@ -76,11 +70,11 @@ ParameterSpace::ParameterSpace(std::vector<Dimension> dimensions) : dims_(std::m
     if (d.name.empty()) throw std::invalid_argument("dimension #" + std::to_string(i) + " has no name");
     if (!seen.insert(d.name).second) throw dim_error(d.name, "appears more than once");
     if (!std::isfinite(d.lower) || !std::isfinite(d.upper))
-      throw dim_error(d.name, "bounds must be finite (got [" + num(d.lower) + ", " + num(d.upper) + "])");
+      throw dim_error(d.name, "bounds must be finite (got [" + shortest_text(d.lower) + ", " + shortest_text(d.upper) + "])");
     if (!(d.lower < d.upper))
-      throw dim_error(d.name, "lower (" + num(d.lower) + ") must be < upper (" + num(d.upper) + ")");
+      throw dim_error(d.name, "lower (" + shortest_text(d.lower) + ") must be < upper (" + shortest_text(d.upper) + ")");
     if (d.scale == Scale::log && !(d.lower > 0))
-      throw dim_error(d.name, "log scale needs lower > 0 (got " + num(d.lower) + ")");
+      throw dim_error(d.name, "log scale needs lower > 0 (got " + shortest_text(d.lower) + ")");
   }
 }
 
@@ -92,7 +86,7 @@ const Dimension& ParameterSpace::dimension(std::string_view name) const {
 
 double ParameterSpace::value_at_unit(std::size_t i, double u) const {
   const Dimension& d = dims_[i];
-  if (!std::isfinite(u)) throw dim_error(d.name, "unit coordinate " + num(u) + " is not finite");
+  if (!std::isfinite(u)) throw dim_error(d.name, "unit coordinate " + shortest_text(u) + " is not finite");
   u = std::clamp(u, 0.0, 1.0);
   // Exact bounds at the cube's faces, whatever the rounding in between.
   if (u == 0.0) return d.lower;

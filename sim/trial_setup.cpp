@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "core/number_format.hpp"
 #include "core/reflex_registry.hpp"
 
 namespace walker {
@@ -176,8 +177,8 @@ long TrialSetup::steps_per_control() const {
   const double ratio = number("control_dt_s") / number("dt_s");
   const long n = std::lround(ratio);
   if (n < 1 || std::abs(ratio - static_cast<double>(n)) > 1e-9 * ratio)
-    throw std::invalid_argument("control_dt_s: " + format_setting_number(number("control_dt_s")) +
-                                " s is not a whole multiple of dt_s " + format_setting_number(number("dt_s")) + " s");
+    throw std::invalid_argument("control_dt_s: " + shortest_text(number("control_dt_s")) +
+                                " s is not a whole multiple of dt_s " + shortest_text(number("dt_s")) + " s");
   return n;
 }
 

@@ -277,7 +277,9 @@ TEST(ReflexRegistry, ThesisMainSettingsAreTheDefaults) {
 
 TEST(ReflexRegistry, ReadingsRestOnAThesisPhrase) {
   for (const Setting& s : reflex_settings()) {
-    if (s.section == "readings" || s.section == "scales") EXPECT_FALSE(s.thesis.empty()) << s.name;
+    if (s.section == "readings" || s.section == "scales") {
+      EXPECT_FALSE(s.thesis.empty()) << s.name;
+    }
   }
 }
 

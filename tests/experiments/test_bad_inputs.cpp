@@ -32,7 +32,7 @@ struct BadInput {
   std::string name;    // the test's name
   std::string args;    // the walker command line
   std::string needle;  // what the message must name
-  std::function<void(const fs::path& dir)> prepare;  // files the case needs, made before the snapshot
+  std::function<void(const fs::path& dir)> prepare = {};  // files the case needs, made before the snapshot
 };
 
 // gtest prints a case by this (instead of its bytes).
@@ -287,7 +287,9 @@ TEST_P(BadInputs, ExitTwoNameTheCulpritWriteNothing) {
   for (const auto& [path, content] : after) {
     const auto it = before.find(path);
     EXPECT_TRUE(it != before.end()) << "written: " << path;
-    if (it != before.end()) EXPECT_TRUE(it->second == content) << "changed: " << path;
+    if (it != before.end()) {
+      EXPECT_TRUE(it->second == content) << "changed: " << path;
+    }
   }
   EXPECT_EQ(before.size(), after.size()) << "files removed";
   fs::remove_all(dir);
