@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 
 #include "core/data_paths.hpp"
 #include "core/gait_file.hpp"
@@ -18,6 +19,21 @@ TEST(ScalingLaws, ThesisScheme) {
   EXPECT_DOUBLE_EQ(thesis_scaling_gain("B_knee", 1.0), 500.0);     // 500^(1/x^2)
   EXPECT_NEAR(thesis_scaling_gain("B_knee", 2.0), std::pow(500.0, 0.25), 1e-12);
   EXPECT_STREQ(thesis_scaling_formula("B_knee"), "500^(1/x^2)");
+}
+
+// The thesis table of section 4.1 writes the scheme's gains into its rows (a spec holds data);
+// they must be the scheme above, the one place the law is written as a formula.
+TEST(ScalingLaws, TheSpecRowsAreTheScheme) {
+  const std::string file = std::string(WALKER_SOURCE_DIR) + "/experiments/specs/speed_parameter_scaling_law.json";
+  std::ifstream in(file);
+  const nlohmann::json spec = nlohmann::json::parse(in);
+  ASSERT_FALSE(spec.at("rows").empty());
+  for (const auto& row : spec.at("rows")) {
+    const double x = row.at("speed").get<double>();
+    for (const char* g : {"B_ankle", "B_ankle_bis", "B_knee"})
+      EXPECT_NEAR(row.at(g).get<double>(), thesis_scaling_gain(g, x), 1e-9 * thesis_scaling_gain(g, x))
+          << row.at("label") << " " << g;
+  }
 }
 
 TEST(ScalingLaws, QuickSettings) {
