@@ -24,7 +24,7 @@ int cmd_records(const Args& argv) {
       OptionSpec::text("out", "results", "results folder: <out>/records.json"),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
       OptionSpec::text("records", "experiments/records", "folder of record specs, <id>.json each (experiments/README.md)"),
-      OptionSpec::text("only", "", "comma-separated record ids (of --records: highest_speed, steepest_slope, tightest_turn, lowest_gravity)"),
+      OptionSpec::text("only", "", "comma-separated record ids (of --records; listed above)"),
       OptionSpec::whole({"budget", "1", static_cast<double>(d.budget), 1, 100000, "evaluations per level (x2 for the turn)"}),
       OptionSpec::whole({"seed", "1", static_cast<double>(d.seed), 0, 2147483647, "optimiser seed"}),
       OptionSpec::whole({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
@@ -43,19 +43,17 @@ int cmd_records(const Args& argv) {
       OptionSpec::text("three_js", default_three_js_path(), "three.js inlined into the replay pages (Debian libjs-three)")};
   specs = concat(specs, setup_options(model_sections()));
   const CliArgs args(argv, specs);
+  std::string listed;  // the records of --records, from their specs
+  try {
+    listed = "The records of " + args.text("records") + ":\n" +
+             record_specs_summary(load_record_specs(resolve_data_path(args.text("records"))));
+  } catch (const std::exception& e) {
+    listed = "(cannot list the records: " + std::string(e.what()) + ")\n";
+  }
   if (print_help_if_asked(
           args, "walker records [options]",
           "Records against the thesis, from gains optimised with walker optimize's objective. Each\n"
-          "record is a spec, --records/<id>.json (experiments/README.md, \"Record specs\"); the four of\n"
-          "experiments/records:\n"
-          "  highest_speed   speeds 1.1, 1.15, ... 2.0; ankle + knee + sagittal + hip; space B_ankle,\n"
-          "                  B_knee, B_ankle_bis, B1, B2\n"
-          "  steepest_slope  1, 2, ... 15 deg; ankle + knee + sagittal + torso; space the three gains,\n"
-          "                  B_torso, speed 0.8-1.4, amplitude 0.6-1.0\n"
-          "  lowest_gravity  9.81, 7, 5, 4, 3, 2.5, 2, 1.635, 1.3, 1, 0.8 ... 0.2 m/s^2; ankle + knee +\n"
-          "                  sagittal; space speed 0.1-1.6 and the three gains\n"
-          "  tightest_turn   one optimisation (2 x budget), goal tight_turn; ankle + knee + sagittal +\n"
-          "                  turning; space alpha_plus_beta_rad 0.02-0.92 (alpha <= 0.5), speed 0.8-1.3, the three gains\n"
+          "record is a spec, --records/<id>.json (experiments/README.md, \"Record specs\").\n" + listed +
           "A ladder climbs its levels, each warm-started from the last passing winner, and stops after\n"
           "`patience` failing levels. A level passes when the winner's final trial walks all of\n"
           "final_duration_s and moves forward >= min_progress_mps x duration (the turn: a fitted radius\n"

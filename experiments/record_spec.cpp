@@ -5,9 +5,11 @@
 #include <filesystem>
 #include <limits>
 #include <set>
+#include <sstream>
 #include <stdexcept>
 
 #include "core/config_reader.hpp"
+#include "core/number_format.hpp"
 #include "experiments/experiment_spec.hpp"
 
 namespace walker {
@@ -56,6 +58,53 @@ std::vector<double> level_range(double from, double to, double step) {
     v.push_back(x);
   }
   return v;
+}
+
+namespace {
+
+// "1.1, 1.15, ... 2" for a long list.
+std::string levels_text(const std::vector<double>& v) {
+  std::string out;
+  for (std::size_t i = 0; i < v.size(); ++i) {
+    if (v.size() > 4 && i == 2) {
+      out += ", ...";
+      i = v.size() - 1;
+    }
+    out += (i == 0 ? "" : ", ") + shortest_text(v[i]);
+  }
+  return out;
+}
+
+// Words of `text` in lines of at most `width`, each after `indent`.
+std::string wrapped(const std::string& text, std::size_t indent, std::size_t width) {
+  std::istringstream words(text);
+  std::string out, line, w;
+  while (words >> w) {
+    if (!line.empty() && indent + line.size() + 1 + w.size() > width) {
+      out += line + "\n" + std::string(indent, ' ');
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + w;
+  }
+  return out + line;
+}
+
+}  // namespace
+
+std::string record_specs_summary(const std::vector<RecordSpec>& specs) {
+  std::size_t id_width = 0;
+  for (const RecordSpec& s : specs) id_width = std::max(id_width, s.id.size());
+  std::string out;
+  for (const RecordSpec& s : specs) {
+    const std::string levels = s.level_name.empty()
+                                   ? "one optimisation (" + std::to_string(s.budget_factor) + " x budget)"
+                                   : s.level_name + " " + levels_text(s.levels) + (s.unit.empty() ? "" : " " + s.unit);
+    std::string space = s.space;  // break after the commas
+    for (std::size_t at = space.find(','); at != std::string::npos; at = space.find(',', at + 2)) space.insert(at + 1, " ");
+    const std::string text = s.title + ": " + levels + "; " + s.reflexes + "; space " + space;
+    out += "  " + s.id + std::string(id_width - s.id.size() + 2, ' ') + wrapped(text, id_width + 4, 96) + "\n";
+  }
+  return out;
 }
 
 RecordSpec record_spec_from_json(const nlohmann::json& doc, const std::string& file) {

@@ -52,6 +52,9 @@ std::vector<RecordSpec> load_record_specs(const std::string& dir);
 RecordDef record_def(const RecordSpec& spec, bool quick, const TrialSetup& model);
 std::vector<RecordDef> record_defs(const std::vector<RecordSpec>& specs, bool quick, const TrialSetup& model);
 
+// For --help: one entry per spec, "id  title: levels (unit); reflexes; space ...", wrapped.
+std::string record_specs_summary(const std::vector<RecordSpec>& specs);
+
 // {"from", "to", "step"} -> from, from + step, ... up to `to` (each rounded to 1e-6, so that
 // 1.1 + 3 x 0.05 is 1.25); a negative step counts down.
 std::vector<double> level_range(double from, double to, double step);

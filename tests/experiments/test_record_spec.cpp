@@ -190,5 +190,20 @@ TEST(RecordSpec, FolderNeedsMatchingFileNames) {
   std::filesystem::remove_all(dir);
 }
 
+// `walker records --help` lists the records from their specs: each id once at a line start, its
+// levels shortened, its search space broken after the commas.
+TEST(RecordSpec, HelpSummaryComesFromTheSpecs) {
+  const auto specs = load_record_specs(kRecords);
+  const std::string s = record_specs_summary(specs);
+  for (const auto& spec : specs)
+    EXPECT_TRUE(s.rfind("  " + spec.id + " ", 0) == 0 || s.find("\n  " + spec.id + " ") != std::string::npos) << spec.id;
+  EXPECT_EQ(s.rfind("  highest_speed  ", 0), 0u) << s;
+  EXPECT_NE(s.find("speed 1.1, 1.15, ..., 2 x"), std::string::npos) << s;
+  EXPECT_NE(s.find("one optimisation (2 x budget)"), std::string::npos) << s;
+  EXPECT_NE(s.find("B_ankle:0.001:3:log, B_knee:10:1000:log"), std::string::npos) << s;
+  for (std::size_t at = 0, next; (next = s.find('\n', at)) != std::string::npos; at = next + 1)
+    EXPECT_LE(next - at, 100u) << s.substr(at, next - at);
+}
+
 }  // namespace
 }  // namespace walker
