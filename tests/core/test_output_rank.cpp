@@ -1,5 +1,6 @@
 // An MPI worker rank writes no file: the writers ask this_process_writes() first.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 
@@ -11,7 +12,7 @@ using namespace walker;
 
 TEST(OutputRank, WritersSkipWhenThisProcessDoesNotWrite) {
   EXPECT_TRUE(this_process_writes());
-  const auto path = std::filesystem::temp_directory_path() / "walker_output_rank_test.txt";
+  const auto path = std::filesystem::temp_directory_path() / ("walker_output_rank_test_" + std::to_string(::getpid()) + ".txt");
   std::filesystem::remove(path);
   set_this_process_writes(false);
   write_text_atomic(path.string(), "x");

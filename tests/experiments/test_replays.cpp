@@ -17,11 +17,9 @@ using walker::testing::run_walker;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("walker_replays_" + name);
-  fs::remove_all(d);
-  return d;
-}
+// A folder that does not exist yet (the command makes it), in a new folder of its own: ctest
+// runs these tests side by side.
+fs::path fresh_dir(const std::string& name) { return walker::testing::fresh_dir("replays_" + name) / "out"; }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);

@@ -2,6 +2,7 @@
 // reader accepts, with one row per thesis row in the thesis's order; and the reader rejects a
 // misspelt row parameter, naming its JSON path.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
@@ -200,7 +201,7 @@ TEST(Specs, NoSpecWithoutATable) {
 }
 
 TEST(Specs, UnknownRowParameterIsRejectedWithItsPath) {
-  const auto path = std::filesystem::temp_directory_path() / "walker_test_specs_unknown_param.json";
+  const auto path = std::filesystem::temp_directory_path() / ("walker_test_specs_unknown_param_" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << R"({
     "id": "speed_1.2_knee", "kind": "trials", "about": "x",
     "base": {"condition": {"speed": 1.2}, "reflexes": {"knee": true}},
@@ -218,7 +219,7 @@ TEST(Specs, UnknownRowParameterIsRejectedWithItsPath) {
 }
 
 TEST(Specs, UnknownPoseDofIsRejected) {
-  const auto path = std::filesystem::temp_directory_path() / "walker_test_specs_unknown_dof.json";
+  const auto path = std::filesystem::temp_directory_path() / ("walker_test_specs_unknown_dof_" + std::to_string(::getpid()) + ".json");
   std::ofstream(path) << R"({
     "id": "static_foot_force_sum", "kind": "stand", "about": "x",
     "rows": [{"label": "a", "pose": {"l_hip9": 0.1}, "seconds": 1}],

@@ -17,12 +17,8 @@ using walker::testing::run_walker;
 
 namespace {
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("walker_view_" + name);
-  fs::remove_all(d);
-  fs::create_directories(d);
-  return d;
-}
+// A new empty folder of its own: ctest runs these tests side by side.
+fs::path fresh_dir(const std::string& name) { return walker::testing::fresh_dir("view_" + name); }
 
 std::string slurp(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
