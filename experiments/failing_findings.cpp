@@ -107,7 +107,14 @@ struct ThesisRow {
   double B_ankle;
   ReflexSet set;
   bool walks_here;
+  int fall_lateral = -1;  // the row's first trial fell: 1 if its torso rolled more than it pitched, else 0
 };
+
+// From a trial result: 1 lateral, 0 sagittal, -1 no fall.
+int fall_lateral(const ojson& result) {
+  if (!result.is_object() || result.value("status", "") == "walking") return -1;
+  return result.value("tilt_roll_max_rad", 0.0) > result.value("tilt_pitch_max_rad", 0.0) ? 1 : 0;
+}
 
 bool comparable(const ojson& setup) {
   const ojson reflexes = setup.value("reflexes", ojson::object());
@@ -136,7 +143,7 @@ std::map<long, std::vector<ThesisRow>> thesis_walking_rows(const std::string& di
       const ojson reflexes = setup["reflexes"];
       by_speed[speed_key(setup["condition"].value("speed", 1.1))].push_back(
           {setup["gains"]["B_ankle"].get<double>(), {reflexes.value("knee", false), reflexes.value("sagittal", false)},
-           r.value("status", "") == "walking"});
+           r.value("status", "") == "walking", fall_lateral(r.value("result", ojson()))});
     }
   }
   return by_speed;
@@ -171,7 +178,7 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
   o << " the thesis's walks-on rows |\n|---|";
   for (std::size_t k = 0; k < g.sets.size(); ++k) o << "---|";
   o << "---|\n";
-  int rows = 0, fall = 0, below = 0, nowhere = 0, untested = 0;
+  int rows = 0, fall = 0, below = 0, nowhere = 0, untested = 0, lateral = 0, sagittal = 0;
   for (long speed : g.speeds) {
     o << "| x" << significant_text(speed / 1000.0) << " |";
     for (const auto& s : g.sets) o << " " << window_cell(g, speed, s) << " |";
@@ -200,7 +207,14 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
     << " at a speed and reflex set where no swept gain walks on, " << fall - below - nowhere - untested
     << " inside or above the window";
   if (untested > 0) o << ", " << untested << " at a speed or reflex set the diagnostic did not run";
-  o << ".\n\n";
+  for (const auto& [speed, list] : thesis)
+    for (const auto& t : list) {
+      lateral += !t.walks_here && t.fall_lateral == 1;
+      sagittal += !t.walks_here && t.fall_lateral == 0;
+    }
+  o << ". Where the row's first trial fell, it fell sideways in " << lateral << " and forwards or backwards in "
+    << sagittal << " (the torso's largest roll against its largest pitch); the thesis's robot, at x1.3, \"keeps "
+       "falling forward or backwards (but not laterally)\" (4.1).\n\n";
 
   // The same diagnostic on other models (results/diagnostics/<name>/), for comparison.
   std::vector<fs::path> others;

@@ -21,9 +21,11 @@ json window_row(double b_ankle, bool knee, double speed, double share) {
           {"walks_on_share", share}};
 }
 
-json thesis_row(double b_ankle, bool knee, double speed, const std::string& status, double slope_deg = 0.0) {
+json thesis_row(double b_ankle, bool knee, double speed, const std::string& status, double slope_deg = 0.0,
+                double roll_max_rad = 0.0, double pitch_max_rad = 0.0) {
   return {{"thesis", {{"walk_time_s", "inf"}}},
           {"status", status},
+          {"result", {{"status", status}, {"tilt_roll_max_rad", roll_max_rad}, {"tilt_pitch_max_rad", pitch_max_rad}}},
           {"setup",
            {{"condition", {{"speed", speed}, {"slope_deg", slope_deg}}},
             {"reflexes", {{"ankle", true}, {"knee", knee}}},
@@ -69,9 +71,9 @@ TEST(FailingFindings, WindowsBesideTheThesisRowsAndTheCounts) {
   // the slope row and the x1.1 row are outside what the diagnostic speaks for / ran.
   d.put("speed_x.json", {{"thesis", {{"table", "x"}}},
                          {"rows",
-                          {thesis_row(0.2, false, 1.3, "fell"), thesis_row(0.7, false, 1.3, "walking"),
-                           thesis_row(0.7, true, 1.3, "fell"), thesis_row(0.7, false, 1.3, "fell", 2.0),
-                           thesis_row(0.7, false, 1.1, "fell")}}});
+                          {thesis_row(0.2, false, 1.3, "fell", 0.0, 1.0, 0.1), thesis_row(0.7, false, 1.3, "walking"),
+                           thesis_row(0.7, true, 1.3, "fell", 0.0, 0.2, 1.0), thesis_row(0.7, false, 1.3, "fell", 2.0),
+                           thesis_row(0.7, false, 1.1, "fell", 0.0, 0.1, 1.0)}}});
   const std::string s = render_failing_findings({{"f", "e"}}, d.path.string());
   EXPECT_TRUE(contains(s, "| speed | ankle | ankle+knee | the thesis's walks-on rows |")) << s;
   EXPECT_TRUE(contains(s, "| x1.3 | 0.5 – 1 (at some phases: 2) | none | 0.2 ankle falls; 0.7 ankle walks; "
@@ -80,7 +82,8 @@ TEST(FailingFindings, WindowsBesideTheThesisRowsAndTheCounts) {
   EXPECT_TRUE(contains(s, "Of these 4 thesis walks-on rows, 3 fall here: 1 with a B_ankle below the smallest gain "
                           "that walks on at their speed with their reflexes, 1 at a speed and reflex set where no "
                           "swept gain walks on, 0 inside or above the window, 1 at a speed or reflex set the "
-                          "diagnostic did not run."))
+                          "diagnostic did not run. Where the row's first trial fell, it fell sideways in 1 and "
+                          "forwards or backwards in 2"))
       << s;
 }
 
