@@ -12,6 +12,7 @@
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
 #include "experiments/cli_args.hpp"
+#include "experiments/common_options.hpp"
 #include "experiments/experiment_spec.hpp"
 #include "experiments/reproduction.hpp"
 #include "experiments/run_identity.hpp"
@@ -562,7 +563,7 @@ nlohmann::ordered_json run_fidelity_study(const FidelityRequest& r) {
   std::vector<ExperimentSpec> specs = load_specs(resolve_data_path(r.specs_dir), ids);
   const auto gait = load_gait(r.gait_path);
   std::error_code ec;
-  if (!fs::is_directory(r.out_dir, ec)) throw UsageError("--out: folder '" + r.out_dir + "' does not exist");
+  make_out_folder(r.out_dir, "--out");  // as the other commands: its own folder, in an existing parent
   fs::create_directories(r.out_dir + "/fidelity_work");
   StudyRunner runner(r, std::move(study), std::move(specs), thesis, gait);
   ojson body = runner.run();
