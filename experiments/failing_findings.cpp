@@ -149,6 +149,56 @@ std::map<long, std::vector<ThesisRow>> thesis_walking_rows(const std::string& di
   return by_speed;
 }
 
+// The window against the uncertain physical parameters (diagnostics/eq17_window_physics.json):
+// one line per setting of them, the first being the base; a column per speed.
+std::string render_physics_windows(const std::string& dir) {
+  const std::string rel = "diagnostics/eq17_window_physics.json";
+  const fs::path path = fs::path(dir) / rel;
+  if (!fs::exists(path)) return "";
+  const ojson w = read_json_file(path.string());
+  std::vector<std::pair<std::string, ojson>> settings;  // label, values besides B_ankle and speed
+  std::map<std::pair<std::string, long>, std::vector<GainOutcome>> windows;
+  std::vector<long> speeds;
+  for (const auto& r : w["rows"]) {
+    ojson others = ojson::object();
+    for (const auto& [k, v] : r["values"].items())
+      if (k != "B_ankle" && k != "speed") others[k] = v;
+    std::string label;
+    if (settings.empty()) settings.push_back({"", others});
+    const ojson& base = settings.front().second;
+    for (const auto& [k, v] : others.items())
+      if (!base.contains(k) || base[k] != v)
+        label += (label.empty() ? "" : ", ") + k + " " + (v.is_number() ? shortest_text(v.get<double>()) : v.dump());
+    if (label.empty()) label = "the default model";
+    if (settings.front().first.empty()) settings.front().first = label;
+    if (std::none_of(settings.begin(), settings.end(), [&](const auto& x) { return x.first == label; }))
+      settings.push_back({label, others});
+    const long speed = speed_key(r["values"].value("speed", 1.1));
+    if (std::find(speeds.begin(), speeds.end(), speed) == speeds.end()) speeds.push_back(speed);
+    windows[{label, speed}].push_back({r["values"].value("B_ankle", kInf), r.value("walks_on_share", 0.0)});
+  }
+  std::sort(speeds.begin(), speeds.end());
+  std::ostringstream o;
+  o << "The window with the knee and sagittal reflexes against the uncertain physical parameters, one at a "
+       "time ([" << rel << "](" << rel << "), `walker sweep "
+       "experiments/diagnostics/eq17_window_physics.json --fragile_repeats 6 --out " << dir << "/diagnostics`):\n\n"
+       "| change |";
+  for (long speed : speeds) o << " x" << significant_text(speed / 1000.0) << " |";
+  o << "\n|---|";
+  for (std::size_t k = 0; k < speeds.size(); ++k) o << "---|";
+  o << "\n";
+  for (const auto& [label, values] : settings) {
+    o << "| " << label << " |";
+    for (long speed : speeds) {
+      const auto it = windows.find({label, speed});
+      o << " " << (it == windows.end() ? "–" : window_text(it->second)) << " |";
+    }
+    o << "\n";
+  }
+  o << "\n";
+  return o.str();
+}
+
 }  // namespace
 
 std::string render_failing_findings(const std::vector<std::pair<std::string, std::string>>& failing,
@@ -236,6 +286,7 @@ std::string render_failing_findings(const std::vector<std::pair<std::string, std
     }
     o << "\n";
   }
+  o << render_physics_windows(dir);
   return o.str();
 }
 

@@ -103,3 +103,17 @@ TEST(FailingFindings, TheDiagnosticOnOtherModelsComesBeside) {
                           "|---|---|\n| x1.2 | none (at some phases: 1) |"))
       << s;
 }
+
+TEST(FailingFindings, TheWindowAgainstThePhysicalParameters) {
+  const Dir d;
+  d.put("diagnostics/eq17_gain_window.json", {{"repeats", 3}, {"rows", {window_row(0.5, false, 1.2, 1.0)}}});
+  auto row = [](double b, double damping, double speed, double share) {
+    return json{{"values", {{"B_ankle", b}, {"contact_damping_Ns_m", damping}, {"speed", speed}}}, {"walks_on_share", share}};
+  };
+  d.put("diagnostics/eq17_window_physics.json",
+        {{"rows", {row(0.1, 500, 1.3, 0.0), row(1.0, 500, 1.3, 1.0), row(0.1, 2000, 1.3, 1.0), row(1.0, 2000, 1.3, 1.0)}}});
+  const std::string s = render_failing_findings({{"f", "e"}}, d.path.string());
+  EXPECT_TRUE(contains(s, "| change | x1.3 |\n|---|---|\n| the default model | 1 |\n"
+                          "| contact_damping_Ns_m 2000 | 0.1 – 1 |\n"))
+      << s;
+}
