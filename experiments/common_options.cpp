@@ -48,11 +48,13 @@ void require_out_folder(const std::string& dir, const std::string& option) {
   namespace fs = std::filesystem;
   if (dir.empty()) throw UsageError(option + ": empty path");
   std::error_code ec;
-  if (fs::is_directory(dir, ec)) {
+  // One stat: under MPI, rank 0 may create the folder between two separate checks of a worker.
+  const fs::file_status st = fs::status(dir, ec);
+  if (fs::is_directory(st)) {
     if (::access(dir.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + dir + "' is not writable");
     return;
   }
-  if (fs::exists(dir, ec)) throw UsageError(option + ": '" + dir + "' exists and is not a folder");
+  if (fs::exists(st)) throw UsageError(option + ": '" + dir + "' exists and is not a folder");
   const fs::path p(dir);
   const fs::path parent = p.has_parent_path() ? p.parent_path() : fs::path(".");
   if (!fs::is_directory(parent, ec)) throw UsageError(option + ": folder '" + parent.string() + "' does not exist");
