@@ -46,7 +46,7 @@ set(WALKER_SOURCE_DIR "${CMAKE_SOURCE_DIR}")
 # A library whose folder holds no source yet still gets a target.
 file(WRITE ${CMAKE_BINARY_DIR}/generated/empty.cpp "// intentionally empty\n")
 function(walker_sources out dir)
-  file(GLOB found CONFIGURE_DEPENDS ${dir}/*.cpp)
+  file(GLOB_RECURSE found CONFIGURE_DEPENDS ${dir}/*.cpp)
   list(FILTER found EXCLUDE REGEX ".*/main\\.cpp$")
   if(NOT found)
     set(found ${CMAKE_BINARY_DIR}/generated/empty.cpp)
@@ -84,28 +84,27 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp
   COMMENT "Embedding the replay viewer")
 add_library(walker_experiments STATIC ${EXPERIMENTS_SOURCES} ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp)
 target_link_libraries(walker_experiments PUBLIC walker_search)
-# three.js is read at run time by walker view (experiments/viewer_page.hpp): only a warning here.
+# three.js is read at run time by walker view (experiments/viewer/viewer_page.hpp): only a warning here.
 find_file(WALKER_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
           DOC "three.js classic build (Debian libjs-three)")
 if(NOT WALKER_THREE_JS)
   message(WARNING "libjs-three not found: walker view and --view will need --three_js PATH (apt-get install libjs-three)")
 endif()
 
-add_executable(walker experiments/main.cpp)
+add_executable(walker experiments/cli/main.cpp)
 target_link_libraries(walker PRIVATE walker_experiments)
 
 # cmake --install: the binary, and its data under share/walker (core/data_paths.hpp).
 include(GNUInstallDirs)
 install(TARGETS walker RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY core/data DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/core)
-install(DIRECTORY experiments/specs experiments/records experiments/reference experiments/studies experiments/examples
-        DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/experiments)
+install(DIRECTORY experiments/data DESTINATION ${CMAKE_INSTALL_DATADIR}/walker/experiments)
 
 # --- Tests: one GoogleTest executable per tests/<lib>/test_*.cpp file.
 enable_testing()
 include(GoogleTest)
 foreach(lib core sim search experiments)
-  file(GLOB TEST_SOURCES CONFIGURE_DEPENDS tests/${lib}/test_*.cpp)
+  file(GLOB_RECURSE TEST_SOURCES CONFIGURE_DEPENDS tests/${lib}/test_*.cpp)
   # The mpirun tests (test_mpi_*.cpp) exist only in the MPI build.
   if(NOT WALKER_MPI)
     list(FILTER TEST_SOURCES EXCLUDE REGEX ".*/test_mpi_[^/]*\\.cpp$")
@@ -142,8 +141,18 @@ foreach(lib core sim search experiments)
   endforeach()
 endforeach()
 
-# --- The replay viewer in a real browser (headless chromium): skipped without chromium.
 find_package(Python3 COMPONENTS Interpreter)
+# --- The layout: no file includes against the direction of core <- sim <- search <- experiments
+# (and of the rooms inside experiments/). tests/layout/include_direction.py states the rules.
+if(Python3_Interpreter_FOUND)
+  add_test(NAME layout_include_direction
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/layout/include_direction.py ${CMAKE_SOURCE_DIR})
+  add_test(NAME layout_include_direction_self_test
+           COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/layout/include_direction.py --self-test)
+  set_tests_properties(layout_include_direction layout_include_direction_self_test PROPERTIES LABELS unit)
+endif()
+
+# --- The replay viewer in a real browser (headless chromium): skipped without chromium.
 if(Python3_Interpreter_FOUND)
   add_test(NAME viewer_browser
            COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/viewer/browser_test.py

@@ -25,7 +25,7 @@ struct MultiConditionOptions {
   int threads = 0;  // for the conditions of one gain set; 0 = OpenMP default
   std::string good_status = "ok";  // the status of a result without trouble ("walking" for trials)
   // Bounds of one condition's score, for the early stop of the bounded objective below
-  // (e.g. 1.1 and 0 for the gain score of experiments/gain_objective.hpp).
+  // (e.g. 1.1 and 0 for the gain score of experiments/studies/gain_objective.hpp).
   double max_condition_score = std::numeric_limits<double>::infinity();
   double min_condition_score = -std::numeric_limits<double>::infinity();
 };

@@ -41,7 +41,7 @@ struct RunContext {
   nlohmann::json physics;   // physics settings as the simulator describes them
   std::uint64_t seed = 0;
   std::string config_hash;  // config_hash(config)
-  // What the results depend on, by part (build, gait, model, jobs...: experiments/run_identity.hpp);
+  // What the results depend on, by part (build, gait, model, jobs...: experiments/studies/run_identity.hpp);
   // the same parts a checkpoint is keyed on. Empty for tables that depend on nothing else.
   std::map<std::string, std::string> identity;
 };

@@ -1,6 +1,6 @@
 # Writes OUT, a C++ file defining the viewer's assets as string constants, from the files in
 # SRC_DIR (run by the build whenever one of them changes).
-set(body "// Generated from experiments/viewer/ by embed.cmake: do not edit.\n#include \"experiments/viewer_page.hpp\"\n\nnamespace walker {\n")
+set(body "// Generated from experiments/viewer/ by embed.cmake: do not edit.\n#include \"experiments/viewer/viewer_page.hpp\"\n\nnamespace walker {\n")
 foreach(pair "kViewerHtml;viewer.html" "kViewerCss;viewer.css" "kViewerJs;viewer.js")
   list(GET pair 0 name)
   list(GET pair 1 file)

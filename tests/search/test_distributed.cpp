@@ -1,5 +1,5 @@
 // Outside mpirun (and in the default build) the MPI layer is inactive: one rank, rank 0,
-// parallel_evaluate runs locally. The mpirun runs are tests/experiments/test_mpi_run.cpp.
+// parallel_evaluate runs locally. The mpirun runs are tests/experiments/cli/test_mpi_run.cpp.
 #include <gtest/gtest.h>
 
 #include "search/distributed.hpp"

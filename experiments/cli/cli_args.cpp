@@ -1,0 +1,153 @@
+#include "experiments/cli/cli_args.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "core/number_format.hpp"
+
+namespace walker {
+
+OptionSpec OptionSpec::flag(std::string name, std::string help) {
+  return {std::move(name), Kind::flag, "", "off", 0, 0, std::move(help), false, {}};
+}
+
+OptionSpec OptionSpec::text(std::string name, std::string default_text, std::string help) {
+  return {std::move(name), Kind::text, "", std::move(default_text), 0, 0, std::move(help), false, {}};
+}
+
+OptionSpec OptionSpec::number(const ParamSpec& p) {
+  return {p.name, Kind::number, p.unit, shortest_text(p.default_value), p.min_value, p.max_value, p.help, false, {}};
+}
+
+OptionSpec OptionSpec::whole(const ParamSpec& p) {
+  OptionSpec o = number(p);
+  o.integer = true;
+  return o;
+}
+
+OptionSpec OptionSpec::choice(std::string name, std::vector<std::string> choices, std::string default_text,
+                              std::string help) {
+  OptionSpec o = text(std::move(name), std::move(default_text), std::move(help));
+  o.choices = std::move(choices);
+  return o;
+}
+
+OptionSpec OptionSpec::setting(const Setting& s) {
+  std::string help = s.help;
+  if (!s.owner.empty() && s.kind != SettingKind::flag) help += " (needs --" + s.owner + ")";
+  switch (s.kind) {
+    case SettingKind::flag: return flag(s.name, help);
+    case SettingKind::choice:
+      return choice(s.name, s.choices, s.choices[static_cast<std::size_t>(s.default_value)], help);
+    case SettingKind::number: {
+      OptionSpec o = number({s.name, s.unit, s.default_value, s.min_value, s.max_value, help});
+      o.integer = s.integer;
+      return o;
+    }
+  }
+  return flag(s.name, help);
+}
+
+CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<OptionSpec>& specs) : specs_(specs) {
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--help" || a == "-h") {
+      help_ = true;
+      continue;
+    }
+    if (a.rfind("--", 0) != 0) throw UsageError("unexpected argument '" + a + "'");
+    std::string name = a.substr(2), value;
+    const auto eq = name.find('=');
+    if (eq != std::string::npos) {
+      value = name.substr(eq + 1);
+      name = name.substr(0, eq);
+    }
+    const OptionSpec& s = spec(name);
+    if (values_.count(name)) throw UsageError("--" + name + " given twice");
+    if (s.kind == OptionSpec::Kind::flag) {
+      if (eq != std::string::npos) throw UsageError("--" + name + " takes no value");
+      values_[name] = "1";
+      continue;
+    }
+    if (eq == std::string::npos) {
+      if (i + 1 >= args.size()) throw UsageError("--" + name + " needs a value");
+      value = args[++i];
+    }
+    if (s.kind == OptionSpec::Kind::number) {
+      char* end = nullptr;
+      const double v = std::strtod(value.c_str(), &end);
+      if (value.empty() || *end != '\0') throw UsageError("--" + name + ": '" + value + "' is not a number");
+      if (!std::isfinite(v)) throw UsageError("--" + name + ": " + value + " is not finite");
+      if (v < s.min_value || v > s.max_value) {
+        std::ostringstream m;
+        m << "--" << name << ": " << value << " is outside [" << s.min_value << ", " << s.max_value << "]";
+        throw UsageError(m.str());
+      }
+      if (s.integer && std::floor(v) != v) throw UsageError("--" + name + ": " + value + " is not a whole number");
+    }
+    if (!s.choices.empty() && std::find(s.choices.begin(), s.choices.end(), value) == s.choices.end()) {
+      std::string list;
+      for (const auto& c : s.choices) list += (list.empty() ? "" : "|") + c;
+      throw UsageError("--" + name + ": '" + value + "' is not one of " + list);
+    }
+    values_[name] = value;
+  }
+}
+
+const OptionSpec& CliArgs::spec(const std::string& name) const {
+  for (const auto& s : specs_)
+    if (s.name == name) return s;
+  throw UsageError("unknown option --" + name + " (see --help)");
+}
+
+bool CliArgs::flag(const std::string& name) const {
+  spec(name);
+  return values_.count(name) > 0;
+}
+
+bool CliArgs::has(const std::string& name) const {
+  spec(name);
+  return values_.count(name) > 0;
+}
+
+double CliArgs::number(const std::string& name) const {
+  const OptionSpec& s = spec(name);
+  const auto it = values_.find(name);
+  return std::strtod(it != values_.end() ? it->second.c_str() : s.default_text.c_str(), nullptr);
+}
+
+int CliArgs::integer(const std::string& name) const {
+  const OptionSpec& s = spec(name);
+  if (!s.integer) throw std::logic_error("--" + name + " is not a whole-number option");
+  return static_cast<int>(number(name));
+}
+
+std::string CliArgs::text(const std::string& name) const {
+  const OptionSpec& s = spec(name);
+  const auto it = values_.find(name);
+  return it != values_.end() ? it->second : s.default_text;
+}
+
+std::string format_help(const std::string& usage, const std::string& summary,
+                        const std::vector<OptionSpec>& specs) {
+  std::ostringstream o;
+  o << "usage: " << usage << "\n\n" << summary << "\n\noptions (name [unit] default: help):\n";
+  for (const auto& s : specs) {
+    std::string left = "  --" + s.name;
+    if (!s.unit.empty()) left += " [" + s.unit + "]";
+    o << std::left << std::setw(34) << left << " " << std::setw(12) << s.default_text << " " << s.help;
+    if (s.kind == OptionSpec::Kind::number) o << " (" << s.min_value << " .. " << s.max_value << (s.integer ? ", whole" : "") << ")";
+    if (!s.choices.empty()) {
+      std::string list;
+      for (const auto& c : s.choices) list += (list.empty() ? "" : "|") + c;
+      o << " (" << list << ")";
+    }
+    o << "\n";
+  }
+  o << "  --help                             show this help\n";
+  return o.str();
+}
+
+}  // namespace walker

@@ -1,0 +1,186 @@
+#include "experiments/spec/experiment_spec.hpp"
+
+#include <algorithm>
+#include <set>
+
+#include "core/config_reader.hpp"
+#include "experiments/spec/findings.hpp"
+#include "experiments/spec/sweep_axes.hpp"
+
+namespace walker {
+
+const char* to_string(SpecKind k) {
+  switch (k) {
+    case SpecKind::trials: return "trials";
+    case SpecKind::stand: return "stand";
+    case SpecKind::best_frequency: return "best_frequency";
+  }
+  return "?";
+}
+
+const std::vector<std::string>& spec_measures() {
+  static const std::vector<std::string> m = {"walk_time_s", "cop_variance_N2", "turn_radius_m", "mean_speed_mps",
+                                             "distance_m",  "sum_force_N",     "best_frequency"};
+  return m;
+}
+
+namespace {
+
+bool valid_id(const std::string& id) {
+  if (id.empty() || id.size() > 100) return false;
+  for (char c : id)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
+  return id != "." && id != "..";
+}
+
+// "B_ankle=0.2, knee=true"
+std::string auto_label(const std::vector<std::pair<std::string, double>>& values) {
+  std::string out;
+  for (const auto& [name, v] : values)
+    out += (out.empty() ? "" : ", ") + name + "=" + setting_value_text(*trial_registry()->find(name), v);
+  return out.empty() ? "base" : out;
+}
+
+// Checks one value against its setting and returns it as stored (choices as their index).
+double checked_value(ConfigReader& row, const std::string& key, const nlohmann::json& value) {
+  if (!trial_registry()->find(key)) row.fail(key, "unknown setting (walker run --help lists them)");
+  TrialSetup scratch;
+  try {
+    scratch.set_json(key, value);
+  } catch (const std::invalid_argument& e) {
+    row.fail(key, e.what());
+  }
+  return scratch.value(key);
+}
+
+}  // namespace
+
+nlohmann::json read_spec_base(ConfigReader& cfg) {
+  ConfigReader base = cfg.child("base");
+  TrialSetup check;
+  check.read(base);
+  return base.node();
+}
+
+TrialSetup apply_spec_base(const TrialSetup& model, const nlohmann::json& base, const std::string& file) {
+  TrialSetup s = model;
+  ConfigReader reader(base.is_object() ? base : nlohmann::json::object(), file);
+  s.read(reader);
+  return s;
+}
+
+ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::string& file) {
+  ConfigReader cfg(doc, file);
+  // The optional sections, declared up front so that an unknown key's message lists them too.
+  cfg.allow({"thesis", "sweep", "findings"});
+  ExperimentSpec s;
+  s.path = file;
+  s.source = cfg.node();
+  cfg.require("id");
+  s.id = cfg.string("id", "");
+  if (!valid_id(s.id)) cfg.fail("id", "use letters, digits, '_', '-' and '.' only (it names the output files)");
+  s.title = cfg.string("title", "");
+  const std::string kind = cfg.string("kind", "trials", {"trials", "stand", "best_frequency"});
+  s.kind = kind == "trials" ? SpecKind::trials : kind == "stand" ? SpecKind::stand : SpecKind::best_frequency;
+  s.about = cfg.string("about", "");
+  s.assumptions = cfg.strings("assumptions");
+  s.base = read_spec_base(cfg);
+  s.measure = cfg.string("measure", "walk_time_s", spec_measures());
+  s.repeats = cfg.integer("repeats", 0, 0, 64);
+  if (cfg.has("thesis")) {
+    ConfigReader t = cfg.child("thesis");
+    t.require("table");
+    s.thesis_table = t.string("table", "");
+    s.thesis_key = t.string("key", s.measure);
+  }
+  s.frequency_grid = cfg.numbers("frequency_grid", {}, 0.05, 5.0);
+  if (s.kind == SpecKind::best_frequency && s.frequency_grid.empty())
+    cfg.fail("frequency_grid", "a best_frequency spec needs a frequency grid");
+  s.quick_duration_s = cfg.number("quick_duration_s", 4.0, 0.1, 600.0);
+
+  for (ConfigReader row : cfg.children("rows")) {
+    SpecRow r;
+    r.label = row.string("label", "");
+    if (row.has("thesis_value")) {
+      const nlohmann::json& tv = row.node().at("thesis_value");
+      if (!(tv.is_number() || tv == "inf")) row.fail("thesis_value", "a number or \"inf\"");
+      r.thesis_value = tv;
+      row.allow({"thesis_value"});
+    }
+    for (const auto& [key, value] : row.node().items()) {
+      if (key == "label" || key == "thesis_value" || key == "pose" || key == "seconds") continue;
+      row.allow({key});
+      r.values.emplace_back(key, checked_value(row, key, value));
+    }
+    ConfigReader pose = row.child("pose");
+    for (const auto& [key, value] : pose.node().items()) {
+      int d = -1;
+      for (int k = 0; k < kDofCount; ++k)
+        if (kDofThesisNames[k] == key) d = k;
+      if (d < 0) pose.fail(key, "unknown DOF (use the thesis names, e.g. l_hip2)");
+      r.pose_rad[d] = pose.number(key, 0.0, -3.2, 3.2);
+      r.pose_set[d] = true;
+    }
+    r.stand_seconds = row.number("seconds", 5.0, 0.1, 600.0);
+    s.rows.push_back(std::move(r));
+  }
+  if (cfg.has("sweep")) {
+    for (const SweepRow& generated : expand_sweep(cfg.child("sweep"))) {
+      SpecRow r;
+      ConfigReader where = cfg.child("sweep");
+      for (const auto& [key, value] : generated) r.values.emplace_back(key, checked_value(where, key, value));
+      s.rows.push_back(std::move(r));
+    }
+  }
+  if (s.rows.empty()) cfg.fail("rows", "a spec needs at least one row (\"rows\" or \"sweep\")");
+  std::set<std::string> labels;
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    SpecRow& r = s.rows[i];
+    if (r.label.empty()) r.label = auto_label(r.values);
+    if (!labels.insert(r.label).second)
+      throw ConfigError(file, "rows[" + std::to_string(i) + "].label", "label '" + r.label + "' appears twice");
+    for (const auto& [name, v] : r.values)
+      if (std::find(s.swept.begin(), s.swept.end(), name) == s.swept.end()) s.swept.push_back(name);
+  }
+  if (cfg.has("findings")) {
+    s.findings = cfg.node().at("findings");
+    cfg.allow({"findings"});
+    validate_findings(s.findings, s, file);
+  }
+  cfg.finish();
+  // Every row must run, and nothing the spec sets may be idle: a row's own value that does
+  // nothing in that row, or a base value that does nothing in every row, is an error.
+  std::vector<TrialSetup> setups;
+  for (std::size_t i = 0; i < s.rows.size(); ++i) setups.push_back(row_setup(s, i, TrialSetup{}));
+  const TrialSetup base_only = apply_spec_base(TrialSetup{}, s.base, file);
+  for (const Setting& st : trial_registry()->settings()) {
+    if (!base_only.is_explicit(st.name)) continue;
+    const bool acts = std::any_of(setups.begin(), setups.end(), [&](const TrialSetup& t) { return t.in_effect(st.name); });
+    if (!acts)
+      throw ConfigError(file, "base." + st.section + "." + st.name,
+                        "does nothing in any row (" + setups.front().why_idle(st.name) + ")");
+  }
+  return s;
+}
+
+ExperimentSpec read_experiment_spec(const std::string& path) {
+  return experiment_spec_from_json(load_json_file(path), path);
+}
+
+TrialSetup row_setup(const ExperimentSpec& spec, std::size_t row, const TrialSetup& model) {
+  TrialSetup s = apply_spec_base(model, spec.base, spec.path);
+  const SpecRow& r = spec.rows.at(row);
+  for (const auto& [name, v] : r.values) s.set(name, v);
+  for (const auto& [name, v] : r.values)
+    if (!s.in_effect(name))
+      throw ConfigError(spec.path, "rows[" + std::to_string(row) + "]." + name,
+                        "does nothing in row '" + r.label + "': " + s.why_idle(name));
+  try {
+    s.steps_per_control();
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(spec.path, "rows[" + std::to_string(row) + "]", e.what());
+  }
+  return s;
+}
+
+}  // namespace walker

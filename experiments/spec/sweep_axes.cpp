@@ -1,0 +1,88 @@
+#include "experiments/spec/sweep_axes.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace walker {
+
+std::vector<double> range_values(double from, double to, int steps, bool log) {
+  if (steps < 1) throw std::invalid_argument("steps must be >= 1");
+  if (log && !(from > 0.0 && to > 0.0)) throw std::invalid_argument("a log range needs from > 0 and to > 0");
+  std::vector<double> v;
+  for (int i = 0; i < steps; ++i) {
+    const double u = steps == 1 ? 0.0 : static_cast<double>(i) / (steps - 1);
+    double x = log ? std::exp(std::log(from) + u * (std::log(to) - std::log(from))) : from + u * (to - from);
+    if (i == 0) x = from;
+    if (i == steps - 1 && steps > 1) x = to;
+    v.push_back(x);
+  }
+  return v;
+}
+
+std::vector<SweepRow> expand_sweep(ConfigReader node) {
+  const nlohmann::json& j = node.node();
+  if (j.size() != 1)
+    throw ConfigError(node.file(), node.path(), "a sweep node has exactly one key: a setting name, \"product\" or \"zip\" (got " +
+                      std::to_string(j.size()) + ")");
+  const std::string key = j.begin().key();
+  if (key == "product" || key == "zip") {
+    std::vector<std::vector<SweepRow>> parts;
+    for (ConfigReader child : node.children(key)) parts.push_back(expand_sweep(child));
+    if (parts.empty()) node.fail(key, "needs at least one node");
+    std::vector<SweepRow> out;
+    if (key == "product") {
+      out = {SweepRow{}};
+      for (const auto& part : parts) {
+        std::vector<SweepRow> next;
+        for (const SweepRow& a : out)
+          for (const SweepRow& b : part) {
+            SweepRow r = a;
+            r.insert(r.end(), b.begin(), b.end());
+            next.push_back(std::move(r));
+          }
+        out = std::move(next);
+      }
+    } else {
+      for (std::size_t i = 1; i < parts.size(); ++i)
+        if (parts[i].size() != parts[0].size())
+          node.fail(key, "zip needs equal lengths (" + std::to_string(parts[0].size()) + " and " +
+                             std::to_string(parts[i].size()) + ")");
+      out.resize(parts[0].size());
+      for (const auto& part : parts)
+        for (std::size_t i = 0; i < part.size(); ++i) out[i].insert(out[i].end(), part[i].begin(), part[i].end());
+    }
+    return out;
+  }
+  const nlohmann::json& v = j.begin().value();
+  std::vector<SweepRow> out;
+  if (v.is_array()) {
+    if (v.empty()) node.fail(key, "an empty list of values");
+    node.allow({key});
+    for (const auto& x : v) {
+      if (!(x.is_number() || x.is_boolean() || x.is_string()))
+        node.fail(key, "values are numbers, booleans or choice names, got " + x.dump());
+      out.push_back({{key, x}});
+    }
+    return out;
+  }
+  if (!v.is_object()) node.fail(key, "expected a list of values or {\"from\", \"to\", \"steps\", \"log\"}");
+  ConfigReader range = node.child(key);
+  range.require("from");
+  range.require("to");
+  range.require("steps");
+  const double from = range.number("from", 0, -1e300, 1e300);
+  const double to = range.number("to", 0, -1e300, 1e300);
+  const int steps = range.integer("steps", 2, 1, 100000);
+  const bool log = range.boolean("log", false);
+  range.finish();
+  std::vector<double> values;
+  try {
+    values = range_values(from, to, steps, log);
+  } catch (const std::invalid_argument& e) {
+    node.fail(key, e.what());
+  }
+  for (double x : values) out.push_back({{key, x}});
+  return out;
+}
+
+}  // namespace walker
