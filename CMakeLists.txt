@@ -54,19 +54,34 @@ function(walker_sources out dir)
   set(${out} ${found} PARENT_SCOPE)
 endfunction()
 
+# --- Compile time: each library is built as a few unity files (its .cpp files included
+# batch by batch into one), so that nlohmann/json's templates are instantiated once per batch,
+# not once per file. Results do not depend on it (no -ffast-math: IEEE arithmetic whatever the
+# inlining). File-local names must therefore be unique within a library.
+option(WALKER_UNITY "build the libraries as unity batches (compile time only)" ON)
+set(WALKER_UNITY_BATCH 8 CACHE STRING "source files per unity batch")
+function(walker_unity target)
+  if(WALKER_UNITY)
+    set_target_properties(${target} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE ${WALKER_UNITY_BATCH})
+  endif()
+endfunction()
+
 # --- Libraries. Dependencies point one way: core <- sim <- search <- experiments.
 walker_sources(CORE_SOURCES core)
 add_library(walker_core STATIC ${CORE_SOURCES})
+walker_unity(walker_core)
 add_dependencies(walker_core walker_build_info)
 target_include_directories(walker_core PUBLIC ${CMAKE_SOURCE_DIR} ${CMAKE_BINARY_DIR}/generated)
 target_link_libraries(walker_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
 
 walker_sources(SIM_SOURCES sim)
 add_library(walker_sim STATIC ${SIM_SOURCES})
+walker_unity(walker_sim)
 target_link_libraries(walker_sim PUBLIC walker_core PkgConfig::ODE Threads::Threads)
 
 walker_sources(SEARCH_SOURCES search)
 add_library(walker_search STATIC ${SEARCH_SOURCES})
+walker_unity(walker_search)
 target_link_libraries(walker_search PUBLIC walker_sim NLopt::nlopt OpenMP::OpenMP_CXX)
 if(WALKER_MPI)
   target_link_libraries(walker_search PUBLIC MPI::MPI_CXX)
@@ -83,6 +98,7 @@ add_custom_command(OUTPUT ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp
   DEPENDS ${VIEWER_ASSETS} ${CMAKE_SOURCE_DIR}/experiments/viewer/embed.cmake
   COMMENT "Embedding the replay viewer")
 add_library(walker_experiments STATIC ${EXPERIMENTS_SOURCES} ${CMAKE_BINARY_DIR}/generated/viewer_assets.cpp)
+walker_unity(walker_experiments)
 target_link_libraries(walker_experiments PUBLIC walker_search)
 # three.js is read at run time by walker view (experiments/viewer/viewer_page.hpp): only a warning here.
 find_file(WALKER_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH

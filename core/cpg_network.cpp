@@ -1,4 +1,5 @@
 #include "core/cpg_network.hpp"
+#include "core/math_constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -9,7 +10,6 @@ namespace walker {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * M_PI;
 
 // Into [0, 2 pi). Phases move by far less than 2 pi per step, so one add/subtract
 // is enough; fmod handles perturbations and large inputs.

@@ -25,7 +25,7 @@ constexpr const char* kModel =
     "theta_i = (frequency_i / frequency_0) theta_0 + phase_i; wrap to [0, 2pi); "
     "Psi = stride clock phase, 0 at the upward mid-crossing of rleg_joint_2";
 
-double wrap_two_pi(double a) {
+double wrap_phase_two_pi(double a) {
   const double two_pi = 2.0 * M_PI;
   a = std::fmod(a, two_pi);
   if (a < 0.0) a += two_pi;
@@ -105,7 +105,7 @@ double DofGait::angle_at_phase_rad(double clock_phase_rad) const {
   double angle = offset_rad;
   if (oscillators.empty()) return angle;
   const OscillatorGait& f = oscillators[0];
-  const double theta0 = wrap_two_pi(clock_phase_rad + f.phase_rad);
+  const double theta0 = wrap_phase_two_pi(clock_phase_rad + f.phase_rad);
   angle += f.amplitude_rad * std::cos(theta0);
   for (std::size_t i = 1; i < oscillators.size(); ++i) {
     const OscillatorGait& o = oscillators[i];

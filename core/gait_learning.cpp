@@ -7,13 +7,12 @@
 #include <stdexcept>
 
 #include "core/walk_csv.hpp"
+#include "core/statistics.hpp"
 
 namespace walker {
 
 namespace {
 
-constexpr double kTwoPi = 2.0 * M_PI;
-constexpr double kDegPerRad = 180.0 / M_PI;
 
 double wrap_two_pi(double a) {
   a = std::fmod(a, kTwoPi);
@@ -52,11 +51,6 @@ double periodic_interpolate(const std::vector<double>& c, double phase_rad) {
   return c[j] + a * (c[(j + 1) % c.size()] - c[j]);
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // Restores a caller's stream formatting after we print fixed-point tables.
 struct FormatGuard {

@@ -25,4 +25,8 @@ std::string fixed_text(double v, int decimals) {
   return buf;
 }
 
+std::string padded_text(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
+
 }  // namespace walker

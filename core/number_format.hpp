@@ -1,5 +1,6 @@
 #pragma once
 // Numbers as text, in the three forms the workbench prints them.
+#include <cstddef>
 #include <string>
 
 namespace walker {
@@ -12,5 +13,8 @@ std::string significant_text(double v, int digits = 3);
 
 // "%.<decimals>f": figure axes and labels.
 std::string fixed_text(double v, int decimals = 2);
+
+// s with spaces appended up to `width` characters (help tables).
+std::string padded_text(const std::string& s, std::size_t width);
 
 }  // namespace walker

@@ -5,14 +5,6 @@
 #include "core/number_format.hpp"
 
 namespace walker {
-namespace {
-
-std::string pad(const std::string& s, std::size_t width) {
-  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
-}
-
-}  // namespace
-
 std::string format_param_help(const ParamSpecList& specs) {
   struct Row {
     std::string name, unit, default_value, range, help;
@@ -30,8 +22,8 @@ std::string format_param_help(const ParamSpecList& specs) {
   }
   std::string out;
   for (const auto& r : rows) {
-    out += "  " + pad(r.name, name_w) + "  " + pad(r.unit, unit_w) + "  " + pad(r.default_value, default_w) + "  " +
-           pad(r.range, range_w) + "  " + r.help;
+    out += "  " + padded_text(r.name, name_w) + "  " + padded_text(r.unit, unit_w) + "  " + padded_text(r.default_value, default_w) + "  " +
+           padded_text(r.range, range_w) + "  " + r.help;
     // No trailing blanks when the help text is empty.
     while (!out.empty() && out.back() == ' ') out.pop_back();
     out += "\n";

@@ -13,12 +13,12 @@
 #include "core/gait_learning.hpp"
 #include "core/number_format.hpp"
 #include "core/walk_csv.hpp"
+#include "core/math_constants.hpp"
 
 namespace walker {
 
 namespace {
 
-constexpr double kDegPerRad = 180.0 / M_PI;
 
 std::string escape(const std::string& s) {
   std::string out;

@@ -2,6 +2,7 @@
 
 #include "core/config_reader.hpp"
 #include "core/fingerprint.hpp"
+#include "core/json_text.hpp"
 
 #include <fcntl.h>
 #include <unistd.h>
@@ -24,10 +25,6 @@ std::runtime_error io_error(const std::string& what, const std::string& path) {
   return std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
 }
 
-// Invalid UTF-8 (e.g. in an exception message) must not make dump() throw.
-std::string dump(const nlohmann::ordered_json& j) {
-  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
-}
 
 std::string header_line(const std::string& hash, const RunIdentity& identity, const nlohmann::json& extra) {
   nlohmann::ordered_json h;
@@ -39,7 +36,7 @@ std::string header_line(const std::string& hash, const RunIdentity& identity, co
   h["identity"] = id;
   if (extra.is_object())
     for (const auto& [k, v] : extra.items()) h[k] = nlohmann::ordered_json::parse(v.dump());
-  return dump(h) + "\n";
+  return dump_lenient(h) + "\n";
 }
 
 bool params_match(const nlohmann::json& params, const ParamRow& row) {
@@ -66,7 +63,7 @@ std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params
   line["result"] = nlohmann::ordered_json::parse(
       to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (wall_s >= 0.0) line["wall_s"] = std::round(wall_s * 1e4) / 1e4;  // 0.1 ms is plenty
-  return dump(line) + "\n";
+  return dump_lenient(line) + "\n";
 }
 
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,

@@ -17,6 +17,7 @@
 
 #include "core/output_rank.hpp"
 #include "search/interrupt.hpp"
+#include "core/json_text.hpp"
 
 #ifdef WALKER_MPI
 #include <mpi.h>
@@ -91,7 +92,6 @@ void send_text(const std::string& text, int dest, int tag) {
   MPI_Send(text.data(), static_cast<int>(text.size()), MPI_CHAR, dest, tag, MPI_COMM_WORLD);
 }
 
-std::string dump(const nlohmann::json& j) { return j.dump(-1, ' ', false, nlohmann::json::error_handler_t::replace); }
 
 // {position, wall_s} then the result's JSON.
 std::string encode_result(std::int64_t position, double wall_s, const std::string& json) {
@@ -210,7 +210,7 @@ std::vector<Evaluation> master(const std::vector<ParamRow>& rows, const std::vec
   if (status == kStatusOk) {
     nlohmann::json all = nlohmann::json::array();
     for (const Evaluation& e : results) all.push_back(to_json(e));
-    payload += dump(all);
+    payload += dump_lenient(all);
   }
   for (int r = 1; r < g_size; ++r) send_text(payload, r, kDone);
   if (failure) std::rethrow_exception(failure);
@@ -243,7 +243,7 @@ std::vector<Evaluation> worker(const std::vector<ParamRow>& rows, const Evaluate
                                                    : Evaluation{std::nan(""), {}, "error: row index beyond this rank's jobs"};
       t_in_row = false;
       const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-      message = encode_result(job[0], wall_s, dump(to_json(e)));
+      message = encode_result(job[0], wall_s, dump_lenient(to_json(e)));
     }
   }
   const std::string done = receive_text(0, kDone);

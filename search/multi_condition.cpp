@@ -20,7 +20,7 @@ Aggregate aggregate_from_string(const std::string& s) {
 
 namespace {
 
-void validate(const EvaluateFn& trial, const std::vector<ParamRow>& conditions, const MultiConditionOptions& options) {
+void validate_multi_condition(const EvaluateFn& trial, const std::vector<ParamRow>& conditions, const MultiConditionOptions& options) {
   if (!trial) throw std::invalid_argument("multi-condition objective: no trial function given");
   if (conditions.empty()) throw std::invalid_argument("multi-condition objective: no conditions given");
   resolve_thread_count(options.threads);  // validate now rather than on every call
@@ -59,7 +59,7 @@ Evaluation aggregate(const std::vector<Evaluation>& results, const std::vector<P
 
 EvaluateFn make_multi_condition_objective(EvaluateFn trial, std::vector<ParamRow> conditions,
                                           MultiConditionOptions options) {
-  validate(trial, conditions, options);
+  validate_multi_condition(trial, conditions, options);
   return [trial = std::move(trial), conditions = std::move(conditions), options](const ParamRow& gains,
                                                                                 std::size_t id) {
     const std::size_t K = conditions.size();

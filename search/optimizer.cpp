@@ -146,7 +146,7 @@ std::string run_nlopt(nlopt::opt& opt, NloptRun& run, std::vector<double> x0, bo
   }
 }
 
-void validate(const ParameterSpace& space, const BoundedEvaluateFn& objective, const OptimizerOptions& o) {
+void validate_optimizer_inputs(const ParameterSpace& space, const BoundedEvaluateFn& objective, const OptimizerOptions& o) {
   auto fail = [](const std::string& what) { throw std::invalid_argument("optimize: " + what); };
   if (space.size() == 0) fail("the parameter space has no dimensions");
   if (!objective) fail("no objective given");
@@ -201,7 +201,7 @@ namespace {
 
 OptimizationResult optimize_impl(const ParameterSpace& space, const BoundedEvaluateFn& objective,
                                  const OptimizerOptions& options, bool early_stop) {
-  validate(space, objective, options);
+  validate_optimizer_inputs(space, objective, options);
   const auto t0 = std::chrono::steady_clock::now();
   const std::size_t d = space.size();
   const int threads = resolve_thread_count(options.threads);

@@ -1,4 +1,5 @@
 #include "search/scaling_fit.hpp"
+#include "core/math_constants.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -10,7 +11,6 @@
 namespace walker {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 void check_pairs(const std::vector<double>& x, const std::vector<double>& y, std::size_t min_n, const char* what) {
   if (x.size() != y.size())

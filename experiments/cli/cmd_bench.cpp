@@ -13,17 +13,9 @@
 #include "search/result_table.hpp"
 #include "sim/replay.hpp"
 #include "sim/trial_setup.hpp"
+#include "core/statistics.hpp"
 
 namespace walker {
-
-namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  return v.empty() ? 0.0 : (v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]));
-}
-
-}  // namespace
 
 int cmd_bench(const Args& argv) {
   const std::vector<OptionSpec> specs = {

@@ -7,13 +7,13 @@
 
 #include "core/number_format.hpp"
 #include "search/result_table.hpp"
+#include "core/math_constants.hpp"
 
 namespace walker {
 
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // A number as put_number wrote it (null + status -> NaN); absent or not a number -> NaN.
 double num(const ojson& obj, const std::string& key) {

@@ -9,15 +9,15 @@
 #include "core/svg_plot.hpp"
 #include "experiments/spec/findings.hpp"
 #include "search/scaling_fit.hpp"
+#include "core/math_constants.hpp"
 
 namespace walker {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using ojson = nlohmann::ordered_json;
 
-std::string cell(const ojson& v) {
+std::string report_cell(const ojson& v) {
   if (v.is_null()) return "–";
   if (v.is_string()) return v.get<std::string>() == "inf" ? "∞" : v.get<std::string>();
   if (v.is_number_float()) return significant_text(v.get<double>(), 4);
@@ -106,9 +106,9 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
   o << "Produced by `" << run.value("command", "walker reproduce") << "`; never edited by hand.\n\n";
   o << "| | |\n|---|---|\n";
   for (const char* k : {"git_commit", "date_utc", "build_type", "threads"})
-    if (run["context"].contains(k)) o << "| " << k << " | " << cell(run["context"][k]) << " |\n";
-  o << "| trials | " << cell(run["jobs"]) << " (" << cell(run["evaluated"]) << " run, " << cell(run["resumed"]) << " resumed) |\n";
-  o << "| wall time | " << cell(run["wall_time_s"]) << " s |\n";
+    if (run["context"].contains(k)) o << "| " << k << " | " << report_cell(run["context"][k]) << " |\n";
+  o << "| trials | " << report_cell(run["jobs"]) << " (" << report_cell(run["evaluated"]) << " run, " << report_cell(run["resumed"]) << " resumed) |\n";
+  o << "| wall time | " << report_cell(run["wall_time_s"]) << " s |\n";
   o << "| model | " << run.value("model", "") << " |\n";
   o << "| physics | " << run["context"]["physics"].dump() << " |\n";
   if (beside) o << "| beside | " << beside->label << " (the column \"beside\") |\n";
@@ -142,8 +142,8 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
     const auto it = t.find(id);
     if (it == t.end()) continue;
     const ojson& a = it->second["agreement"];
-    o << "| [" << id << "](#" << id << ") | " << cell(it->second["section"]) << " | " << it->second["rows"].size() << " | "
-      << share(a) << " | " << cell(a.value("rank_correlation", ojson(nullptr))) << " |";
+    o << "| [" << id << "](#" << id << ") | " << report_cell(it->second["section"]) << " | " << it->second["rows"].size() << " | "
+      << share(a) << " | " << report_cell(a.value("rank_correlation", ojson(nullptr))) << " |";
     if (beside) o << " " << (beside_table(id) ? share((*beside_table(id))["agreement"]) : "–") << " |";
     o << "\n";
   }
@@ -169,7 +169,7 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
     const auto it = t.find(id);
     if (it == t.end()) continue;
     const ojson& tbl = it->second;
-    o << "\n### " << id << "\n\n" << "Section " << cell(tbl["section"]) << ". " << tbl.value("about", "") << "\n\n";
+    o << "\n### " << id << "\n\n" << "Section " << report_cell(tbl["section"]) << ". " << tbl.value("about", "") << "\n\n";
     if (!tbl["assumptions"].empty()) {
       o << "Assumptions:\n";
       for (const auto& a : tbl["assumptions"]) o << "- " << a.get<std::string>() << "\n";
@@ -182,25 +182,25 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
       std::string beside_cell;
       if (bt)
         for (const auto& b : (*bt)["rows"])
-          if (b.value("label", "") == row.value("label", "")) beside_cell = " " + cell(b["compare"]["ours"]) + " |";
+          if (b.value("label", "") == row.value("label", "")) beside_cell = " " + report_cell(b["compare"]["ours"]) + " |";
       std::string params;
-      for (const auto& [k, v] : row["values"].items()) params += (params.empty() ? "" : ", ") + k + " = " + cell(v);
+      for (const auto& [k, v] : row["values"].items()) params += (params.empty() ? "" : ", ") + k + " = " + report_cell(v);
       const std::string label = row.value("label", "");
       if (!label.empty() && label != params) params = label + (params.empty() ? "" : ": " + params);
-      o << "| " << row["row"] << " | " << (params.empty() ? "–" : params) << " | " << cell(row["compare"]["thesis"]) << " | "
-        << cell(row["compare"]["ours"]) << " | "
+      o << "| " << row["row"] << " | " << (params.empty() ? "–" : params) << " | " << report_cell(row["compare"]["thesis"]) << " | "
+        << report_cell(row["compare"]["ours"]) << " | "
         << (row.contains("walks_on_share") ? significant_text(row["walks_on_share"].get<double>() * row["repeats"].size(), 2) + "/" +
                                                  std::to_string(row["repeats"].size())
                                            : "–")
-        << " | " << cell(row.value("status", ojson(""))) << " |" << (bt ? (beside_cell.empty() ? " – |" : beside_cell) : "") << "\n";
+        << " | " << report_cell(row.value("status", ojson(""))) << " |" << (bt ? (beside_cell.empty() ? " – |" : beside_cell) : "") << "\n";
     }
     const ojson& a = tbl["agreement"];
     o << "\nAgreement: walks-on " << (a.contains("walks_on_agreement_share") ? significant_text(a["walks_on_agreement_share"].get<double>()) : "–")
-      << ", rank correlation " << cell(a.value("rank_correlation", ojson(nullptr))) << ".\n";
+      << ", rank correlation " << report_cell(a.value("rank_correlation", ojson(nullptr))) << ".\n";
     for (const auto& r : tbl.value("replays", ojson::array()))
       o << "\nReplay: [row " << r["row"] << ", " << r.value("why", "") << "](" << r.value("file", "") << ") ("
         << (r.value("status", "") == "walking" ? "walks all its " : r.value("status", "") + " after ")
-        << cell(r.value("walk_time_s", ojson(nullptr))) << " s; a page that opens offline in a browser).\n";
+        << report_cell(r.value("walk_time_s", ojson(nullptr))) << " s; a page that opens offline in a browser).\n";
   }
   return o.str();
 }

@@ -8,16 +8,16 @@
 #include <sstream>
 
 #include "sim/trial_setup.hpp"
+#include "core/math_constants.hpp"
 
 namespace walker {
 
 namespace {
 
 using ojson = nlohmann::ordered_json;
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const char* const kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
 
-std::string cell(const ojson& v) {
+std::string sweep_cell(const ojson& v) {
   if (v.is_null()) return "–";
   if (v.is_string()) return v.get<std::string>() == "inf" ? "∞" : v.get<std::string>();
   if (v.is_boolean()) return v.get<bool>() ? "on" : "off";
@@ -71,7 +71,7 @@ PlotSpec sweep_panel(const ojson& table) {
   for (const auto& row : table["rows"]) {
     std::string g;
     for (const auto& n : group_names)
-      if (row["values"].contains(n)) g += (g.empty() ? "" : ", ") + n + " " + cell(row["values"][n]);
+      if (row["values"].contains(n)) g += (g.empty() ? "" : ", ") + n + " " + sweep_cell(row["values"][n]);
     if (!group_index.count(g)) group_index[g] = groups.size(), groups.emplace_back(), group_labels.push_back(g);
     groups[group_index[g]].push_back(&row);
     if (xs && row["values"].contains(x_name)) {
@@ -135,11 +135,11 @@ std::string render_sweep_report(const ojson& t, const ojson& run, const std::vec
   o << "| | |\n|---|---|\n";
   const ojson& c = t["context"];
   for (const char* k : {"git_commit", "date_utc", "build_type", "threads"})
-    if (c.contains(k)) o << "| " << k << " | " << cell(c[k]) << " |\n";
+    if (c.contains(k)) o << "| " << k << " | " << sweep_cell(c[k]) << " |\n";
   o << "| model | " << run.value("model", "") << " |\n";
-  o << "| trials | " << cell(run["jobs"]) << " (" << cell(run["evaluated"]) << " run, " << cell(run["resumed"]) << " resumed), "
-    << cell(t["repeats"]) << " start phases a row |\n";
-  o << "| wall time | " << cell(run["wall_time_s"]) << " s |\n\n";
+  o << "| trials | " << sweep_cell(run["jobs"]) << " (" << sweep_cell(run["evaluated"]) << " run, " << sweep_cell(run["resumed"]) << " resumed), "
+    << sweep_cell(t["repeats"]) << " start phases a row |\n";
+  o << "| wall time | " << sweep_cell(run["wall_time_s"]) << " s |\n\n";
   if (!t["assumptions"].empty()) {
     o << "Assumptions:\n";
     for (const auto& a : t["assumptions"]) o << "- " << a.get<std::string>() << "\n";
@@ -152,8 +152,8 @@ std::string render_sweep_report(const ojson& t, const ojson& run, const std::vec
     << (thesis ? "---|" : "") << "---|---|---|\n";
   for (const auto& row : t["rows"]) {
     o << "| " << row["row"] << " | " << row.value("label", "") << " | ";
-    if (thesis) o << cell(row["compare"]["thesis"]) << " | ";
-    o << cell(row["compare"]["ours"]) << " | ";
+    if (thesis) o << sweep_cell(row["compare"]["thesis"]) << " | ";
+    o << sweep_cell(row["compare"]["ours"]) << " | ";
     if (row.contains("walks_on_share"))
       o << std::lround(row["walks_on_share"].get<double>() * row["repeats"].size()) << "/" << row["repeats"].size();
     else

@@ -8,12 +8,12 @@
 #include "core/config_reader.hpp"
 #include "experiments/spec/experiment_spec.hpp"
 #include "search/scaling_fit.hpp"
+#include "core/math_constants.hpp"
 
 namespace walker {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using ojson = nlohmann::ordered_json;
 
 const std::vector<std::string> kClaims = {"walks_on", "falls", "longer", "less", "decreasing", "negative", "power_law"};
@@ -97,7 +97,7 @@ struct RowRef {
   std::string name;            // for the evidence
 };
 
-std::string cell(double v) {
+std::string finding_number(double v) {
   if (!std::isfinite(v)) return "–";
   std::ostringstream o;
   o.precision(4);
@@ -108,7 +108,7 @@ std::string cell(double v) {
 std::string ours_text(const ojson& row) {
   const ojson& v = row["compare"]["ours"];
   if (v.is_string() && v.get<std::string>() == "inf") return "∞";
-  if (v.is_number()) return cell(v.get<double>());
+  if (v.is_number()) return finding_number(v.get<double>());
   return "–";
 }
 
@@ -171,7 +171,7 @@ class Evaluator {
       }
       const double share = c.value("share", 1.0);
       evidence += std::string(on ? "walk on" : "fall") + " " + std::to_string(n) + "/" + std::to_string(rows.size()) +
-                  (share < 1.0 ? " (needs " + cell(100 * share) + " %)" : "") + ": " + list;
+                  (share < 1.0 ? " (needs " + finding_number(100 * share) + " %)" : "") + ": " + list;
       return n >= share * static_cast<double>(rows.size()) - 1e-9;
     }
     if (c.contains("longer")) {
@@ -194,7 +194,7 @@ class Evaluator {
       if (!missing_.empty()) return false;
       const double va = value_of(*a[0].row), vb = value_of(*b[0].row);
       evidence += a[0].name + " " + ours_text(*a[0].row) + " vs " + b[0].name + " " + ours_text(*b[0].row) +
-                  (std::isfinite(va / vb) ? " (ratio " + cell(va / vb) + ")" : "");
+                  (std::isfinite(va / vb) ? " (ratio " + finding_number(va / vb) + ")" : "");
       return va < vb;
     }
     if (c.contains("decreasing")) {
@@ -219,7 +219,7 @@ class Evaluator {
         if (rep.contains(field) && rep[field].is_number()) v.push_back(rep[field].get<double>());
       std::sort(v.begin(), v.end());
       const double med = v.empty() ? kNaN : v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
-      evidence += rows[0].name + ": " + field + " " + cell(med) + " (median), walk time " + ours_text(*rows[0].row);
+      evidence += rows[0].name + ": " + field + " " + finding_number(med) + " (median), walk time " + ours_text(*rows[0].row);
       return med < 0;
     }
     // power_law over this table's rows.
@@ -242,11 +242,11 @@ class Evaluator {
     }
     const PowerLawFit fit = fit_power_law(x, y);
     const double k = p.value("exponent", 0.5), tol = p.value("tolerance", 0.1), max_se = p.value("max_se", 0.1);
-    evidence += "ours k = " + cell(fit.k) + " ± " + cell(fit.se_k) + " (R² " + cell(fit.r_squared_log) + ", " +
+    evidence += "ours k = " + finding_number(fit.k) + " ± " + finding_number(fit.se_k) + " (R² " + finding_number(fit.r_squared_log) + ", " +
                 std::to_string(x.size()) + " rows)";
     if (tx.size() >= 3) {
       const PowerLawFit t = fit_power_law(tx, ty);
-      evidence += "; the thesis's own rows give k = " + cell(t.k) + " ± " + cell(t.se_k);
+      evidence += "; the thesis's own rows give k = " + finding_number(t.k) + " ± " + finding_number(t.se_k);
     }
     if (fit.se_k > max_se) {
       inconclusive = true;

@@ -19,12 +19,13 @@
 #include "search/trial_json.hpp"
 #include "sim/condition.hpp"
 #include "sim/hoap2_model.hpp"
+#include "core/math_constants.hpp"
+#include "core/json_text.hpp"
 
 namespace walker {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::vector<std::string> split(const std::string& s, char sep) {
   std::vector<std::string> out;
@@ -42,7 +43,6 @@ bool parse_double(const std::string& s, double& v) {
   return *end == '\0' && std::isfinite(v);
 }
 
-nlohmann::json plain(const nlohmann::ordered_json& j) { return nlohmann::json::parse(j.dump()); }
 
 }  // namespace
 
@@ -497,7 +497,7 @@ nlohmann::ordered_json history_json(const OptimizationResult& r) {
 
 nlohmann::ordered_json to_json(const GainSearchOutcome& o, const GainSearchSpec& spec, bool with_history) {
   nlohmann::ordered_json j;
-  j["space"] = plain(nlohmann::ordered_json(spec.space.to_json()));
+  j["space"] = plain_json(nlohmann::ordered_json(spec.space.to_json()));
   nlohmann::ordered_json conds = nlohmann::ordered_json::array();
   for (const ParamRow& c : spec.conditions) conds.push_back(c.to_json());
   j["conditions"] = std::move(conds);

@@ -12,12 +12,12 @@
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
 #include "search/trial_json.hpp"
+#include "core/math_constants.hpp"
 
 namespace walker {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 
 nlohmann::ordered_json level_json(const RecordLevel& L, const RecordDef& d) {

@@ -15,6 +15,7 @@
 #include "experiments/studies/table_runner.hpp"
 #include "search/parallel_evaluate.hpp"
 #include "search/result_table.hpp"
+#include "core/math_constants.hpp"
 
 namespace walker {
 
@@ -49,7 +50,6 @@ ScalingLawsSettings quick_scaling_laws_settings() {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 double round6(double v) { return std::round(v * 1e6) / 1e6; }
 

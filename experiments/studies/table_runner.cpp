@@ -15,12 +15,14 @@
 #include "search/trial_json.hpp"
 #include "sim/stand.hpp"
 #include "sim/trial.hpp"
+#include "core/math_constants.hpp"
+#include "core/statistics.hpp"
+#include "core/json_text.hpp"
 
 namespace walker {
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using ojson = nlohmann::ordered_json;
 
 struct Job {
@@ -34,7 +36,6 @@ struct Job {
   double stand_seconds = 0.0;
 };
 
-nlohmann::json plain(const ojson& j) { return nlohmann::json::parse(j.dump()); }
 
 // A number from a result detail; NaN when absent or null (a non-finite value).
 double number_in(const nlohmann::json& detail, const std::string& key) {
@@ -87,13 +88,13 @@ Evaluation evaluate(const Job& job, const Hoap2Model& model, const std::shared_p
     for (int k = 0; k < 8; ++k) put_number(d, "S" + std::to_string(k), r.sole_force_N[k]);
     put_number(d, "weight_N", r.weight_N);
     put_number(d, "com_z_m", r.com_z_m);
-    e.detail = plain(d);
+    e.detail = plain_json(d);
     e.score = r.sum_force_N;
     e.status = r.finite ? "standing" : "diverged";
     return e;
   }
   const TrialResult r = run_trial(model, gait, job.setup);
-  e.detail = plain(to_json(r));
+  e.detail = plain_json(to_json(r));
   e.score = r.walk_time_s;
   e.status = to_string(r.status);
   return e;
@@ -131,11 +132,6 @@ std::pair<double, int> best_frequency(const std::vector<double>& grid, const std
   return {best >= 0 ? grid[best] : kNaN, best};
 }
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n == 0 ? kNaN : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 // The row's values as the file wrote them: numbers, booleans, choice names.
 ojson values_json(const SpecRow& row) {
@@ -320,10 +316,10 @@ struct Agreement {
       r["compare"]["agree_walks_on"] = thesis_on == ours_on;
       // Ranks: "inf" as the trial length, which is above every fall.
       thesis_v.push_back(as_number(thesis_value, 60.0));
-      ours_v.push_back(as_number(plain(ours_value), trial_duration));
+      ours_v.push_back(as_number(plain_json(ours_value), trial_duration));
     } else {
       const double tv = as_number(thesis_value, kNaN);
-      const double ov = as_number(plain(ours_value), kNaN);
+      const double ov = as_number(plain_json(ours_value), kNaN);
       if (std::isfinite(tv) && std::isfinite(ov)) {
         thesis_v.push_back(tv);
         ours_v.push_back(ov);
