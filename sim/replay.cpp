@@ -8,17 +8,6 @@
 
 namespace walker {
 
-Trajectory trajectory_from_csv(const WalkCsv& csv) {
-  Trajectory t;
-  t.t_s = csv.t_s();
-  t.angle_rad.assign(csv.rows(), DofArray{});
-  for (int d = 0; d < kDofCount; ++d) {
-    const auto& series = csv.dof(static_cast<Dof>(d));
-    for (size_t i = 0; i < csv.rows(); ++i) t.angle_rad[i][d] = series[i];
-  }
-  return t;
-}
-
 ReplayResult run_replay(const Hoap2Model& model, const PhysicsSettings& physics,
                         const Trajectory& walk, const ReplayOptions& o) {
   RobotPlacement place;  // all-zero pose, as Webots starts

@@ -8,19 +8,12 @@
 
 #include "core/dof.hpp"
 #include "core/walk_csv.hpp"
+#include "core/walk_trajectory.hpp"
 #include "sim/fall_detector.hpp"
 #include "sim/hoap2_model.hpp"
 #include "sim/physics_settings.hpp"
 
 namespace walker {
-
-struct Trajectory {
-  std::vector<double> t_s;
-  std::vector<DofArray> angle_rad;
-};
-
-// The driven DOFs' columns of the walk file (arms are held, see hoap2_model.cpp).
-Trajectory trajectory_from_csv(const WalkCsv& csv);
 
 struct ReplayOptions {
   double wait_s = 2.5;

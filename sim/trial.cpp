@@ -4,9 +4,13 @@
 #include <limits>
 #include <optional>
 
+#include "core/alpha_source.hpp"
+#include "core/math_constants.hpp"
 #include "core/reflex_set.hpp"
 #include "core/support_phase.hpp"
 #include "core/turning.hpp"
+#include "core/walk_csv.hpp"
+#include "core/walk_trajectory.hpp"
 #include "sim/circle_fit.hpp"
 #include "sim/robot_sim.hpp"
 #include "sim/sensor_pipeline.hpp"
@@ -27,6 +31,15 @@ namespace {
 
 double yaw_of(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
 
+// A repeat's start phase, for the file's own start (which has no phase): an offset of the file's
+// clock within one of its 10 ms rows, phase / 2 pi of a row. The start stays the file's; the
+// trials differ by less than a row, which is what a chaotic walk needs to be sampled.
+double file_start_offset_s(double start_phase_rad) {
+  double u = std::fmod(start_phase_rad, kTwoPi);
+  if (u < 0.0) u += kTwoPi;
+  return 0.01 * u / kTwoPi;
+}
+
 struct Accumulator {
   double sum = 0.0, sum_sq = 0.0;
   long n = 0;
@@ -46,14 +59,18 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
   const Condition c = setup.condition();
   const ControllerSettings ctl = setup.controller();
   const PhysicsSettings physics = setup.physics();
-  CpgSettings cpg_settings = ctl.cpg;
-  cpg_settings.start_phase_rad = c.start_phase_rad;
-  CpgNetwork cpg(gait, cpg_settings);
+  AlphaSettings alpha_settings;
+  alpha_settings.kind = ctl.alpha_kind;
+  alpha_settings.cpg = ctl.cpg;
+  alpha_settings.cpg.start_phase_rad = c.start_phase_rad;
+  alpha_settings.file_start_offset_s = file_start_offset_s(c.start_phase_rad);
+  AlphaSource cpg(gait, ctl.alpha_kind == AlphaKind::cpg ? nullptr : load_walk_trajectory(default_walk_csv_path()),
+                  alpha_settings);
   cpg.set_frequency_multiplier(c.backwards ? -c.speed : c.speed);  // thesis 4.3
   cpg.set_amplitude_multiplier(c.amplitude);
 
   RobotPlacement place;
-  place.pose_rad = cpg.targets();  // the offset pose: the CPG at rest
+  place.pose_rad = cpg.targets();  // alpha at t = 0: the CPG's offset pose, or the file's first pose
   RobotSim robot(model, physics, gravity_vector(c.gravity_mps2, c.slope_deg * M_PI / 180.0), place);
   ReflexSet reflexes(setup);
   SupportPhaseConfig sp = ctl.support;

@@ -31,21 +31,34 @@ SettingList condition_settings() {
 }
 
 SettingList controller_settings() {
-  Setting start = Setting::choice("cpg_start", {"staged", "together", "immediate"}, 0,
+  Setting source =
+      Setting::choice("alpha_source", {"cpg", "file"}, 0, "what plays alpha(t) of eq. 14")
+          .in("readings")
+          .rests_on("alpha(t) is the Fujitsu trajectory (eq. 14); \"in our previous simulations we used the original "
+                    "Fujitsu trajectories, increasing their frequency by 10 percent\" (4.1)")
+          .explain({"the learned CPG (2.4), started as cpg_start says",
+                    "the walk file itself (read from the reference folder), time-scaled by the speed: its own start, "
+                    "then its learned strides looped (core/alpha_source.hpp)"});
+  Setting start = Setting::choice("cpg_start", {"staged", "together", "immediate", "teacher"}, 0,
                                   "how the CPG starts from rest (sets cpg_ramp_s and cpg_sagittal_delay_s)")
                       .in("readings")
+                      .when("alpha_source", {"cpg"})
                       .rests_on("the thesis does not say; the Fujitsu walk file sways for a stride before its "
                                 "steps grow and is steady from t = 5 s")
                       .explain({"the lateral sway ramps in over cpg_ramp_s, the steps over the next",
                                 "every DOF ramps in together over cpg_ramp_s",
-                                "full amplitude from the first step"});
+                                "full amplitude from the first step",
+                                "the walk file's own start at the trial's speed (read from the reference folder), "
+                                "then the CPG locked in phase at full amplitude"});
   start.presets = {{{"cpg_ramp_s", 2.5}, {"cpg_sagittal_delay_s", 2.5}},
                    {{"cpg_ramp_s", 2.5}, {"cpg_sagittal_delay_s", 0.0}},
+                   {{"cpg_ramp_s", 0.0}, {"cpg_sagittal_delay_s", 0.0}},
                    {{"cpg_ramp_s", 0.0}, {"cpg_sagittal_delay_s", 0.0}}};
   SettingList s = {
       Setting::number("control_dt_s", "s", 0.01, 1e-4, 0.1,
                       "controller step, a whole multiple of dt_s (the walk file's 100 Hz)"),
       Setting::number("settle_s", "s", 0.5, 0.0, 10.0, "hold the start pose this long before the CPG starts"),
+      source,
       start,
       Setting::number("cpg_ramp_s", "s", 2.5, 0.0, 20.0, "amplitude ramp from rest (smoothstep); 0 = none"),
       Setting::number("cpg_sagittal_delay_s", "s", 2.5, 0.0, 20.0,
@@ -148,6 +161,9 @@ ControllerSettings TrialSetup::controller() const {
   c.settle_s = number("settle_s");
   c.cpg.ramp_s = number("cpg_ramp_s");
   c.cpg.sagittal_delay_s = number("cpg_sagittal_delay_s");
+  c.alpha_kind = choice("alpha_source") == "file"  ? AlphaKind::file
+                 : choice("cpg_start") == "teacher" ? AlphaKind::teacher
+                                                     : AlphaKind::cpg;
   c.support.on_fraction = number("support_on_fraction");
   c.support.off_fraction = number("support_off_fraction");
   c.fall.min_torso_height_m = number("fall_min_torso_height_m");

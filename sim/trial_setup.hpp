@@ -7,6 +7,7 @@
 //    "scales": {...}, "controller": {...}, "physics": {...}}
 #include <memory>
 
+#include "core/alpha_source.hpp"
 #include "core/cpg_network.hpp"
 #include "core/setting_values.hpp"
 #include "core/support_phase.hpp"
@@ -28,6 +29,7 @@ struct ControllerSettings {
   double control_dt_s = 0.01;  // a whole multiple of the physics step
   double settle_s = 0.5;       // hold the start pose before the CPG starts
   CpgSettings cpg;             // ramp_s, sagittal_delay_s from the settings (start phase: condition)
+  AlphaKind alpha_kind = AlphaKind::cpg;  // alpha_source, and cpg_start teacher
   SupportPhaseConfig support;  // on/off fractions (body weight filled in by the trial)
   FallCriteria fall;
   SensorRefresh sensor_refresh = SensorRefresh::step;

@@ -15,7 +15,11 @@ namespace walker {
 std::string build_identity();
 std::string gait_fingerprint(const LearnedGait& gait);
 
-// build, gait, model; plus "jobs" = the fingerprint of every setup's full JSON, in order.
+// build, gait, model; plus "jobs" = the fingerprint of every setup's full JSON, in order; plus
+// "walk_file" when a job plays the walk file (alpha_source file, cpg_start teacher).
+// The fingerprint of the walk file's driven-DOF rows (what a trial that plays it reads).
+std::string walk_file_fingerprint();
+
 RunIdentity run_identity(const LearnedGait& gait, const std::vector<const TrialSetup*>& setups);
 
 }  // namespace walker

@@ -4,6 +4,7 @@
 #include <cstring>
 #include <thread>
 
+#include "core/walk_trajectory.hpp"
 #include "sim/trial.hpp"
 
 using namespace walker;
@@ -119,4 +120,33 @@ TEST(Trial, ControlStepMustBeAWholeMultipleOfThePhysicsStep) {
   EXPECT_THROW(setup({{"control_dt_s", "0.012"}}).steps_per_control(), std::invalid_argument);
   EXPECT_THROW(run_trial(hoap2_model(), gait(), setup({{"control_dt_s", "0.012"}})), std::invalid_argument);
   EXPECT_EQ(setup({{"control_dt_s", "0.02"}}).steps_per_control(), 4);
+}
+
+// alpha_source file: the robot starts at the walk file's first pose and the controller plays the
+// file (the CSV read by path); at speed 1 the commanded angles follow the file's rows.
+TEST(Trial, FileAlphaPlaysTheWalkFileFromItsFirstPose) {
+  const auto walk = load_walk_trajectory(default_walk_csv_path());
+  const TrialResult r = run_trial(hoap2_model(), gait(), setup({{"alpha_source", "file"}, {"duration_s", "3"}}), recorded());
+  ASSERT_TRUE(r.recording);
+  const TrialRecording& rec = *r.recording;
+  ASSERT_GT(rec.t_s.size(), 100u);
+  // A sample at t holds the alpha just computed for the next control step (t + 10 ms).
+  for (std::size_t i = 1; i + 1 < rec.t_s.size(); i += 25) {
+    const DofArray f = walk->angles_at(rec.t_s[i] + 0.01);
+    for (int d = 0; d < kDofCount; ++d) ASSERT_NEAR(rec.alpha_rad[i][d], f[d], 1e-9) << rec.t_s[i] << " " << d;
+  }
+}
+
+TEST(Trial, TeacherStartDiffersFromTheStagedStartAndIsDeterministic) {
+  const TrialSetup t = setup({{"cpg_start", "teacher"}, {"speed", "1.1"}, {"duration_s", "8"}});
+  const TrialResult a = run_trial(hoap2_model(), gait(), t, recorded());
+  const TrialResult b = run_trial(hoap2_model(), gait(), t, recorded());
+  EXPECT_TRUE(same_recording(*a.recording, *b.recording));
+  const TrialResult staged = run_trial(hoap2_model(), gait(), setup({{"speed", "1.1"}, {"duration_s", "8"}}), recorded());
+  EXPECT_FALSE(same_recording(*a.recording, *staged.recording));
+}
+
+TEST(Trial, CpgStartActsOnlyWithTheCpg) {
+  TrialSetup s = setup({{"alpha_source", "file"}, {"cpg_start", "teacher"}});
+  EXPECT_EQ(s.ineffective_explicit(), std::vector<std::string>{"cpg_start"});
 }
