@@ -110,7 +110,7 @@ void AlphaSource::update_file_targets() {
   const DofArray f = walk_->angles_at(tau_s_);
   for (int k = 0; k < kDofCount; ++k) {
     const double o = gait_->dofs[k].offset_rad;
-    targets_[k] = o + r_[k] * (f[k] - o);
+    targets_[k] = o + r_[k] * (settings_.cpg.dof_scale[k] * (f[k] - o));
   }
 }
 

@@ -11,7 +11,7 @@
 // In file playback every DOF's oscillation about its learned offset o_k is scaled by a radius
 // r_k that follows the CPG's own radial law, r' = gamma (a^2 r - r^3 + G) (eq. 4, 23-24), so the
 // amplitude multiplier and the hip reflex's G act on the file as they act on the CPG:
-//   alpha_k = o_k + r_k (F_k(tau) - o_k).
+//   alpha_k = o_k + r_k (s_k (F_k(tau) - o_k)),  s_k the DOF's gait scale (1 = as learned).
 // Backwards (a negative multiplier): the start plays forwards, the loop backwards.
 #include <memory>
 #include <optional>

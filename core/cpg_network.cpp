@@ -133,19 +133,23 @@ const DofArray& CpgNetwork::step(double dt_s) {
   return targets_;
 }
 
+bool is_sagittal_dof(Dof d) {
+  return d == Dof::l_hip1 || d == Dof::r_hip1 || d == Dof::l_knee || d == Dof::r_knee || d == Dof::l_ankle1 ||
+         d == Dof::r_ankle1;
+}
+
+bool is_lateral_dof(Dof d) { return d == Dof::l_hip2 || d == Dof::r_hip2 || d == Dof::l_ankle2 || d == Dof::r_ankle2; }
+
 void CpgNetwork::update_targets() {
   const double s_lateral = ramp_factor();
   const double s_sagittal = ramp_factor(settings_.sagittal_delay_s);
   for (int k = 0; k < kDofCount; ++k) {
-    const Dof d = static_cast<Dof>(k);
-    const bool sagittal = d == Dof::l_hip1 || d == Dof::r_hip1 || d == Dof::l_knee || d == Dof::r_knee ||
-                          d == Dof::l_ankle1 || d == Dof::r_ankle1;
-    const double s = sagittal ? s_sagittal : s_lateral;
+    const double s = is_sagittal_dof(static_cast<Dof>(k)) ? s_sagittal : s_lateral;
     const DofState& st = dof_[k];
     const DofConst& c = const_[k];
     double osc = 0.0;
     for (int i = 0; i < st.n; ++i) osc += c.amplitude_rad[i] * st.r[i] * std::cos(st.theta[i]);
-    targets_[k] = c.offset_rad + s * osc;
+    targets_[k] = c.offset_rad + s * (settings_.dof_scale[k] * osc);
   }
 }
 

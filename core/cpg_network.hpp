@@ -51,6 +51,17 @@ namespace walker {
 
 inline constexpr int kMaxOscillatorsPerDof = 12;
 
+inline DofArray unit_dof_array() {
+  DofArray a{};
+  a.fill(1.0);
+  return a;
+}
+
+// The sagittal DOFs (hip1, knee, ankle1) whose ramp cpg_sagittal_delay_s delays; the lateral
+// ones are hip2 and ankle2.
+bool is_sagittal_dof(Dof d);
+bool is_lateral_dof(Dof d);
+
 struct CpgSettings {
   double tau = 2.0;              // coupling strength (1/s), Righetti's tau
   double gamma = 8.0;            // radial convergence (1/s), eq. 4
@@ -61,6 +72,9 @@ struct CpgSettings {
   double sagittal_delay_s = 0.0;
   double start_phase_rad = 0.0;  // clock phase at t = 0 (0 = right hip roll rising through mid)
   double min_radius = 1e-3;      // floor so a collapsed cycle can regrow
+  // Per-DOF factor on the oscillation about the offset (1 = as learned): the model uncertainty
+  // of a learned waveform against its teacher (settings gait_scale_lateral / _sagittal).
+  DofArray dof_scale = unit_dof_array();
 };
 
 class CpgNetwork {

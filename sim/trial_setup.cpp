@@ -63,6 +63,11 @@ SettingList controller_settings() {
       Setting::number("cpg_ramp_s", "s", 2.5, 0.0, 20.0, "amplitude ramp from rest (smoothstep); 0 = none"),
       Setting::number("cpg_sagittal_delay_s", "s", 2.5, 0.0, 20.0,
                       "the sagittal DOFs (hip1, knee, ankle1) start their ramp this much later"),
+      Setting::number("gait_scale_lateral", "1", 1.0, 0.9, 1.1,
+                      "factor on the learned lateral oscillations (hip2, ankle2) about their offsets: a learned "
+                      "waveform's few per cent against its teacher (the ensemble's uncertainty)"),
+      Setting::number("gait_scale_sagittal", "1", 1.0, 0.9, 1.1,
+                      "factor on the learned sagittal oscillations (hip1, knee, ankle1) about their offsets"),
       Setting::number("support_on_fraction", "1", 0.15, 0.01, 1.0,
                       "a foot becomes loaded when its four sensors reach this fraction of m g"),
       Setting::number("support_off_fraction", "1", 0.05, 0.0, 0.99,
@@ -161,6 +166,11 @@ ControllerSettings TrialSetup::controller() const {
   c.settle_s = number("settle_s");
   c.cpg.ramp_s = number("cpg_ramp_s");
   c.cpg.sagittal_delay_s = number("cpg_sagittal_delay_s");
+  for (int k = 0; k < kDofCount; ++k) {
+    const Dof d = static_cast<Dof>(k);
+    if (is_lateral_dof(d)) c.cpg.dof_scale[k] = number("gait_scale_lateral");
+    if (is_sagittal_dof(d)) c.cpg.dof_scale[k] = number("gait_scale_sagittal");
+  }
   c.alpha_kind = choice("alpha_source") == "file"  ? AlphaKind::file
                  : choice("cpg_start") == "teacher" ? AlphaKind::teacher
                                                      : AlphaKind::cpg;

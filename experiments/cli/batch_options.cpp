@@ -15,6 +15,9 @@ std::vector<OptionSpec> batch_options(const BatchRequest& d) {
                           "trials per row at CPG start phases 2 pi k / repeats (0: the spec's, else 3; 1 with --quick)"}),
        OptionSpec::whole({"fragile_repeats", "1", 0, 0, 64,
                           "rows whose start phases disagree run again at this many phases in all (0 = never)"}),
+       OptionSpec::whole({"ensemble", "1", 0, 0, 1000,
+                          "also run every row under N plausible robots (experiments/data/studies/ensemble.json): walks-on probabilities, findings' shares, calibration weights (0 = off)"}),
+       OptionSpec::text("ensemble_design", d.ensemble_design, "the ensemble's design: uncertain parameters, seed, weighting"),
        OptionSpec::flag("quick", "short smoke version: the spec's quick_duration_s, 3-point frequency grids, 1 start phase"),
        OptionSpec::flag("resume", "continue an interrupted run from its checkpoint in the output folder"),
        OptionSpec::flag("force", "start over although an interrupted run's checkpoint exists"),
@@ -31,6 +34,9 @@ void read_batch_options(const CliArgs& args, const Args& argv, const std::string
   r.run.repeats = args.integer("repeats");
   r.run.fragile_repeats = args.integer("fragile_repeats");
   r.run.quick = args.flag("quick");
+  r.ensemble = args.integer("ensemble");
+  r.ensemble_design = args.text("ensemble_design");
+  if (args.has("ensemble_design") && r.ensemble == 0) throw UsageError("--ensemble_design does nothing without --ensemble N");
   r.run.resume = args.flag("resume");
   r.force = args.flag("force");
   if (r.run.resume && r.force) throw UsageError("--resume and --force contradict each other");

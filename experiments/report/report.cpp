@@ -24,6 +24,14 @@ std::string report_cell(const ojson& v) {
   return v.dump();
 }
 
+// A row's walks-on probability over the ensemble: "0.25 (0.11-0.47)".
+std::string robots_cell(const ojson& row) {
+  if (!row.contains("ensemble")) return "–";
+  const ojson& e = row["ensemble"];
+  return fixed_text(e["walks_on_probability"].get<double>(), 2) + " (" + fixed_text(e["interval_90"][0].get<double>(), 2) + "–" +
+         fixed_text(e["interval_90"][1].get<double>(), 2) + ")";
+}
+
 // Walk time as a number, "inf" -> the trial length given.
 double walk_value(const ojson& v, double inf_value = 60.0) {
   if (v.is_number()) return v.get<double>();
@@ -176,8 +184,11 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
       o << "\n";
     }
     const ojson* bt = beside_table(id);
+    bool robots = false;  // rows run over the ensemble too
+    for (const auto& row : tbl["rows"]) robots = robots || row.contains("ensemble");
     o << "| row | parameters | thesis " << (tbl.contains("thesis") ? tbl["thesis"].value("key", "") : "") << " | ours " << tbl.value("measure", "")
-      << " | walks on | status |" << (bt ? " beside |" : "") << "\n|---|---|---|---|---|---|" << (bt ? "---|" : "") << "\n";
+      << " | walks on | status |" << (bt ? " beside |" : "") << (robots ? " robots: walks on (90 %) |" : "")
+      << "\n|---|---|---|---|---|---|" << (bt ? "---|" : "") << (robots ? "---|" : "") << "\n";
     for (const auto& row : tbl["rows"]) {
       std::string beside_cell;
       if (bt)
@@ -192,7 +203,8 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
         << (row.contains("walks_on_share") ? significant_text(row["walks_on_share"].get<double>() * row["repeats"].size(), 2) + "/" +
                                                  std::to_string(row["repeats"].size())
                                            : "–")
-        << " | " << report_cell(row.value("status", ojson(""))) << " |" << (bt ? (beside_cell.empty() ? " – |" : beside_cell) : "") << "\n";
+        << " | " << report_cell(row.value("status", ojson(""))) << " |" << (bt ? (beside_cell.empty() ? " – |" : beside_cell) : "")
+        << (robots ? " " + robots_cell(row) + " |" : "") << "\n";
     }
     const ojson& a = tbl["agreement"];
     o << "\nAgreement: walks-on " << (a.contains("walks_on_agreement_share") ? significant_text(a["walks_on_agreement_share"].get<double>()) : "–")

@@ -97,6 +97,7 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   if (s.kind == SpecKind::best_frequency && s.frequency_grid.empty())
     cfg.fail("frequency_grid", "a best_frequency spec needs a frequency grid");
   s.quick_duration_s = cfg.number("quick_duration_s", 4.0, 0.1, 600.0);
+  s.ensemble = cfg.integer("ensemble", 0, 0, 1000);
 
   for (ConfigReader row : cfg.children("rows")) {
     SpecRow r;

@@ -18,7 +18,8 @@
 //     "thesis": {"table": "ankle_reflex_proportional", "key": "walk_time_s"},   row i vs thesis row i
 //     "findings": [...],                       experiments/spec/findings.hpp
 //     "frequency_grid": [0.4, ...],            best_frequency: speeds tried per row
-//     "quick_duration_s": 3                    --quick: trial length
+//     "quick_duration_s": 3,                   --quick: trial length
+//     "ensemble": 8                            walker sweep: also under 8 plausible robots
 //   }
 // Row values are numbers, booleans for switches, strings for choices; a row may also hold
 // "label", "thesis_value" (the thesis's own value where its table is not row by row), and for
@@ -61,6 +62,7 @@ struct ExperimentSpec {
   nlohmann::json findings = nlohmann::json::array();
   std::vector<double> frequency_grid;
   double quick_duration_s = 4.0;
+  int ensemble = 0;                    // walker sweep: members of the ensemble (0 = none; --ensemble wins)
   std::string path;                    // the file
   nlohmann::json source;               // the file as read, for hashing and the result table
 };

@@ -12,7 +12,9 @@
 #include "core/output_rank.hpp"
 #include "core/usage_error.hpp"
 #include "core/output_folder.hpp"
+#include "experiments/studies/ensemble.hpp"
 #include "experiments/studies/fidelity_study.hpp"
+#include "experiments/report/ensemble_report.hpp"
 #include "experiments/report/fidelity_report.hpp"
 #include "experiments/report/records_report.hpp"
 #include "experiments/report/report.hpp"
@@ -55,6 +57,54 @@ void check_checkpoint_policy(const std::string& path, bool resume, bool force) {
 }
 
 namespace {
+
+// The ensemble of a batch run, set up before any trial (experiments/studies/ensemble.hpp).
+struct EnsemblePlan {
+  EnsembleDesign design;
+  std::vector<EnsembleMember> members;
+  std::string work_dir;
+  bool active() const { return !members.empty(); }
+};
+
+EnsemblePlan plan_ensemble(const BatchRequest& r, int members, const std::string& out_dir) {
+  EnsemblePlan p;
+  if (members <= 0) return p;
+  if (r.run.shard.active()) throw UsageError("--ensemble: not with --shard (run the ensemble in one job)");
+  p.design = read_ensemble_design(resolve_data_path(r.ensemble_design));
+  p.members = draw_members(p.design, static_cast<std::size_t>(members));
+  p.work_dir = out_dir + "/ensemble_work";
+  std::error_code ec;
+  if (fs::is_directory(p.work_dir, ec) && !r.run.resume) {
+    if (!r.force)
+      throw UsageError("'" + p.work_dir + "' holds an interrupted ensemble: continue it with --resume, or start over with --force");
+    if (this_process_writes()) fs::remove_all(p.work_dir, ec);
+  }
+  return p;
+}
+
+// Runs the ensemble after the default model's tables and marks their rows.
+EnsembleRunOutput run_planned_ensemble(const EnsemblePlan& p, const std::vector<ExperimentSpec>& specs,
+                                       const nlohmann::json& thesis_tables, std::shared_ptr<const LearnedGait> gait,
+                                       const TableRunOptions& run) {
+  TableRunOptions o = run;
+  o.fragile_repeats = 0;  // the members are the repeats that matter here
+  return run_ensemble(specs, thesis_tables, std::move(gait), o, p.members, p.work_dir);
+}
+
+void write_ensemble(const EnsemblePlan& p, const EnsembleRunOutput& e, const std::vector<ExperimentSpec>& all_specs,
+                    const TablesById& default_tables, const TableRunOptions& run, const std::string& path) {
+  RunContext ctx = make_run_context({{"ensemble", p.design.source}, {"members", p.members.size()}, {"quick", run.quick},
+                                     {"model", run.model.to_json(false)}},
+                                    to_json(run.model.physics()), p.design.seed, resolve_thread_count(run.threads));
+  nlohmann::ordered_json table = new_result_table(ctx);
+  table["id"] = "ensemble";
+  table["quick"] = run.quick;
+  const nlohmann::ordered_json body = ensemble_json(p.design, e, all_specs, default_tables);  // named: items() must not outlive it
+  for (const auto& [k, v] : body.items()) table[k] = v;
+  write_result_table(path, table);
+  std::error_code ec;
+  if (this_process_writes()) fs::remove_all(p.work_dir, ec);
+}
 
 // A result table written earlier, checked enough for the report to use it.
 nlohmann::ordered_json read_table(const std::string& path) {
@@ -202,16 +252,25 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     }
   }
 
+  const EnsemblePlan ensemble = plan_ensemble(r, r.ensemble, r.out_dir);
+
   // Everything is checked: only now may the folder appear.
   make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = chosen;
   out.run = run_tables(chosen, thesis_doc.at("tables"), gait, run);
   print_warnings(out.run);
+  EnsembleRunOutput members;
+  std::map<std::string, std::vector<EnsembleRow>> member_rows;
+  if (ensemble.active()) {
+    members = run_planned_ensemble(ensemble, chosen, thesis_doc.at("tables"), gait, run);
+    member_rows = ensemble_rows(members.member_tables);
+  }
 
   TablesById all = earlier;
   for (size_t i = 0; i < chosen.size(); ++i) {
     auto table = table_with_context(chosen[i], out.run.tables[i], run, out.run.identity);
+    if (member_rows.count(chosen[i].id)) annotate_table_with_ensemble(table, member_rows[chosen[i].id], ensemble.members);
     if (replay_ids.count(chosen[i].id)) {
       table["replays"] = write_table_replays(chosen[i], out.run.tables[i], gait, r.out_dir, r.three_js_path);
       for (const auto& e : table["replays"]) out.written.push_back(e["file"].get<std::string>());
@@ -221,6 +280,10 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     all[chosen[i].id] = table;
   }
   out.findings = check_findings(all_specs, all);
+  if (ensemble.active()) {
+    write_ensemble(ensemble, members, all_specs, all, run, r.out_dir + "/ensemble.json");
+    out.written.push_back("ensemble.json");
+  }
   std::vector<std::string> figures;
   if (r.figures) {
     fs::create_directory(r.out_dir + "/figures");  // inside the output folder, which exists
@@ -241,7 +304,8 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   info["wall_time_s"] = out.run.wall_time_s;
   write_text_atomic(r.out_dir + "/REPORT.md",
                     render_report(all, order, info, out.findings, figures,
-                                  render_fidelity_section(r.out_dir) + "\n" + render_records_section(r.out_dir),
+                                  render_fidelity_section(r.out_dir) + "\n" + render_ensemble_section(r.out_dir) + "\n" +
+                                      render_records_section(r.out_dir),
                                   r.beside_dir.empty() ? nullptr : &beside));
   out.written.push_back("REPORT.md");
   if (!r.keep_checkpoint && this_process_writes()) fs::remove(run.checkpoint_path);
@@ -267,13 +331,20 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   run.keep_checkpoints = r.keep_checkpoint;
   run.progress_label = spec.id;
   check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
+  const EnsemblePlan ensemble = plan_ensemble(r, r.ensemble > 0 ? r.ensemble : spec.ensemble, r.out_dir);
 
   make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = {spec};
   out.run = run_tables(out.specs, thesis_tables, gait, run);
   print_warnings(out.run);
-  const auto table = table_with_context(spec, out.run.tables[0], run, out.run.identity);
+  auto table = table_with_context(spec, out.run.tables[0], run, out.run.identity);
+  if (ensemble.active()) {
+    const EnsembleRunOutput members = run_planned_ensemble(ensemble, out.specs, thesis_tables, gait, run);
+    annotate_table_with_ensemble(table, ensemble_rows(members.member_tables).at(spec.id), ensemble.members);
+    write_ensemble(ensemble, members, out.specs, {{spec.id, table}}, run, r.out_dir + "/" + spec.id + ".ensemble.json");
+    out.written.push_back(spec.id + ".ensemble.json");
+  }
   write_result_table(r.out_dir + "/" + spec.id + ".json", table);
   out.written.push_back(spec.id + ".json");
   TablesById tables = {{spec.id, table}};

@@ -25,6 +25,10 @@ struct BatchRequest {
   bool force = false;         // start over although a checkpoint exists
   bool keep_checkpoint = false;
   bool figures = true;
+  // The ensemble (experiments/studies/ensemble.hpp): every row also under this many members
+  // (0 = off; a spec's own "ensemble" key is used by sweep when this is 0).
+  int ensemble = 0;
+  std::string ensemble_design = "experiments/data/studies/ensemble.json";
   std::string command;        // as typed, for the report
 };
 

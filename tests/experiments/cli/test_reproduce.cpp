@@ -114,3 +114,29 @@ TEST(Reproduce, PhysicsStudySmoke) {
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_TRUE(fs::exists(d / "study.json"));
 }
+
+// --ensemble N: every row also under N robots; the rows carry their probability and interval,
+// ensemble.json its members, and one or two threads give the same bits.
+TEST(Reproduce, EnsembleMarksRowsAndIsThreadIndependent) {
+  const fs::path a = walker::testing::fresh_dir("reproduce_ens1"), b = walker::testing::fresh_dir("reproduce_ens2");
+  const std::string only = " --only baseline_no_feedback,ankle_reflex_proportional,speed_1.2_ankle";
+  const Outcome o = run_walker("reproduce --quick --no_figures --replays none --ensemble 2 --threads 1" + only + " --out " + a.string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  ASSERT_EQ(run_walker("reproduce --quick --no_figures --replays none --ensemble 2 --threads 2" + only + " --out " + b.string()).code, 0);
+  const nlohmann::json rows = rows_of(a / "ankle_reflex_proportional.json");
+  for (const auto& r : rows) {
+    ASSERT_TRUE(r.contains("ensemble")) << r.dump();
+    const double p = r["ensemble"]["walks_on_probability"].get<double>();
+    EXPECT_LE(r["ensemble"]["interval_90"][0].get<double>(), p);
+    EXPECT_GE(r["ensemble"]["interval_90"][1].get<double>(), p);
+    EXPECT_EQ(r["ensemble"]["members_walk_on"].size(), 2u);
+  }
+  std::ifstream in(a / "ensemble.json"), in2(b / "ensemble.json");
+  const auto e = nlohmann::json::parse(in), e2 = nlohmann::json::parse(in2);
+  EXPECT_EQ(e.at("members").size(), 2u);
+  EXPECT_TRUE(e.contains("weighting"));  // calibration and held-out tables ran
+  EXPECT_EQ(e.at("tables").dump(), e2.at("tables").dump());
+  EXPECT_EQ(e.at("heldout_scores").dump(), e2.at("heldout_scores").dump());
+  EXPECT_FALSE(fs::exists(a / "ensemble_work"));
+  EXPECT_EQ(run_walker("reproduce --quick --ensemble_design x.json --out " + a.string() + "/x").code, 2);
+}
