@@ -51,6 +51,25 @@ std::string render_fidelity_section(const std::string& dir) {
   o << "**Criterion**, stated in the design file before the study ran: " << f.value("criterion", "") << "\n\n";
   for (const auto& a : f["design"].value("amendments", ojson::array()))
     o << "**Amendment to the design:** " << a.get<std::string>() << "\n\n";
+  if (f.contains("sanity")) {
+    o << "**Sanity conditions**, stated in the design file before the study ran, without the thesis's tables: "
+      << f["sanity"].get<std::string>() << "\n\n";
+    std::string failed;
+    int checked = 0;
+    for (const auto& m : f["models"]) {
+      if (!m.contains("sanity")) continue;
+      ++checked;
+      if (m["sanity"].value("passed", true)) continue;
+      std::string why;
+      for (const auto& x : m["sanity"]["failures"]) why += (why.empty() ? "" : "; ") + x.get<std::string>();
+      failed += "| " + m.value("id", "") + " | " + m.value("label", "") + " | " + significant_text(m.value("score", 0.0)) +
+                " | " + why + " |\n";
+    }
+    o << checked << " models were checked (those the climb or the choice could take); "
+      << (failed.empty() ? "all passed.\n\n"
+                         : "these failed and could not be chosen:\n\n| model | settings | S_cal | failed |\n|---|---|---|---|\n" +
+                               failed + "\n");
+  }
   o << "**Chosen model:** " << chosen->value("label", "") << " (" << chosen->value("id", "") << ", S_cal "
     << significant_text(chosen->value("score", 0.0)) << "). Today's model before the study, " << baseline->value("label", "")
     << ", scores S_cal " << significant_text(baseline->value("score", 0.0)) << ".\n\n";

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <iostream>
 #include <map>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -16,6 +17,7 @@
 #include "experiments/spec/experiment_spec.hpp"
 #include "experiments/studies/reproduction.hpp"
 #include "experiments/studies/run_identity.hpp"
+#include "experiments/studies/sanity.hpp"
 #include "experiments/spec/sweep_axes.hpp"
 #include "experiments/studies/table_runner.hpp"
 #include "search/parallel_evaluate.hpp"
@@ -96,6 +98,7 @@ struct Study {
   int refine_rounds = 1;  // > 1: climb, one change a round, while a change raises S_cal
   std::vector<OneAtATime> refine, sensitivity;
   std::vector<std::string> sensitivity_exclude;
+  std::optional<SanityDesign> sanity;  // conditions a model must pass to be chosen
   nlohmann::json source;
 };
 
@@ -192,6 +195,10 @@ Study read_study(const std::string& path, const std::vector<std::string>& table_
     }
     s.also_judged.push_back(std::move(settings));
   }
+  if (cfg.has("sanity")) {
+    ConfigReader sanity = cfg.child("sanity");
+    s.sanity = read_sanity_design(sanity);
+  }
   ConfigReader sens = cfg.child("sensitivity");
   s.sensitivity_exclude = sens.strings("exclude");
   s.sensitivity = read_oat(sens, "one_at_a_time");
@@ -210,6 +217,7 @@ struct Model {
   TablesById tables;   // compact tables by id, as run
   ModelScores scores;
   double score = 0.0;
+  std::optional<SanityVerdict> sanity;  // checked when the model could be chosen
 };
 
 std::string value_text(const TrialSetup& s, const std::string& name) {
@@ -240,11 +248,13 @@ ojson explicit_json(const TrialSetup& s) {
 std::string key_of(const TrialSetup& s) { return s.to_json(false).dump(); }
 
 // A spec whose base carries the model's settings (rows are applied on it as usual).
+// A model setting that cannot act under the model itself (not a reflex's: cpg_start with
+// alpha_source file) stays out, as a setting that does nothing would be refused.
 ExperimentSpec with_model(const ExperimentSpec& spec, const TrialSetup& model) {
   ExperimentSpec out = spec;
   if (!out.base.is_object()) out.base = nlohmann::json::object();
   for (const Setting& st : model.registry().settings()) {
-    if (!model.is_explicit(st.name)) continue;
+    if (!model.is_explicit(st.name) || (st.owner.empty() && !model.in_effect(st.name))) continue;
     const double v = model.value(st.name);
     nlohmann::json j;
     if (st.kind == SettingKind::number) j = v;
@@ -361,6 +371,31 @@ class StudyRunner {
     x.score = criterion_score(x.scores.calibration, study_.agreement_weight, study_.walks_on_weight, study_.findings_weight);
   }
 
+  // Whether the model passes the design's sanity conditions (checked once, when first asked:
+  // only models that could be chosen are checked).
+  bool sane(std::size_t m) {
+    if (!study_.sanity) return true;
+    Model& x = models_[m];
+    if (!x.sanity) {
+      x.sanity = check_sanity(*study_.sanity, x.setup, gait_, r_.threads, r_.quick ? 3.0 : 0.0);
+      trials_ += x.sanity->trials;
+      std::cerr << "fidelity: sanity of " << x.id << " (" << label_of(x.setup, models_[0].setup) << "): "
+                << (x.sanity->passed ? "passes" : "fails") << "\n";
+      for (const auto& f : x.sanity->failures) std::cerr << "  " << f << "\n";
+    }
+    return x.sanity->passed;
+  }
+
+  // The first models of `ranked` that pass the sanity conditions, at most n.
+  std::vector<std::size_t> first_sane(const std::vector<std::size_t>& ranked_models, std::size_t n) {
+    std::vector<std::size_t> out;
+    for (std::size_t m : ranked_models) {
+      if (out.size() >= n) break;
+      if (sane(m)) out.push_back(m);
+    }
+    return out;
+  }
+
   // Models by the criterion: S_cal, then the mean rank correlation, then the study's order.
   std::vector<std::size_t> ranked(const std::vector<std::size_t>& ms) const {
     std::vector<std::size_t> out = ms;
@@ -410,6 +445,8 @@ class StudyRunner {
     run_stage("A_screening", screened, cal);
     // B. Refinement around the best of A: every single change; with rounds > 1, the best change
     // is kept and the next round starts from it, until no change raises S_cal.
+    // The climb starts from the best screened models whether or not they are sane (the screening
+    // keeps the baseline's other settings); it only ever moves to a sane model.
     std::vector<std::size_t> top = ranked(screened);
     top.resize(std::min(top.size(), r_.quick ? std::size_t{1} : study_.refine_top));
     std::vector<OneAtATime> refine = study_.refine;
@@ -427,10 +464,12 @@ class StudyRunner {
       refined.insert(refined.end(), tried.begin(), tried.end());
       std::vector<std::size_t> next;
       for (std::size_t i = 0; i < current.size(); ++i) {
+        // The best sane model of the round: a change, or the start itself when it is sane and no
+        // sane change beats it. An insane start moves to its best sane change whatever it scores.
         std::vector<std::size_t> pool = by_start[i];
-        pool.push_back(current[i]);
-        const std::size_t best = ranked(pool).at(0);
-        if (best != current[i]) next.push_back(best);
+        if (sane(current[i])) pool.push_back(current[i]);
+        const std::vector<std::size_t> best = first_sane(ranked(pool), 1);
+        if (!best.empty() && best[0] != current[i]) next.push_back(best[0]);
       }
       current = next;
     }
@@ -439,7 +478,9 @@ class StudyRunner {
     std::sort(candidates.begin(), candidates.end());
     candidates.erase(std::unique(candidates.begin(), candidates.end()), candidates.end());
     const std::vector<std::size_t> order = ranked(candidates);
-    const std::size_t chosen = order.at(0);
+    const std::vector<std::size_t> sane_first = first_sane(order, 1);
+    if (sane_first.empty()) throw std::runtime_error("fidelity: no model passes the sanity conditions");
+    const std::size_t chosen = sane_first.at(0);
     // C. Held-out judgement: the chosen model, the next best, the baseline.
     std::vector<std::size_t> judged = {chosen};
     for (std::size_t i = 1; i < order.size() && judged.size() < (r_.quick ? 1 : study_.heldout_top); ++i) judged.push_back(order[i]);
@@ -479,6 +520,7 @@ class StudyRunner {
     ojson out;
     out["design"] = study_.source;
     out["criterion"] = study_.criterion_text;
+    if (study_.sanity) out["sanity"] = study_.sanity->text;
     out["quick"] = r_.quick;
     out["chosen"] = models_[chosen].id;
     out["baseline"] = models_[baseline].id;
@@ -496,6 +538,7 @@ class StudyRunner {
       j["settings"] = explicit_json(m.setup);
       j["label"] = label_of(m.setup, models_[0].setup);
       j["score"] = m.score;
+      if (m.sanity) j["sanity"] = {{"passed", m.sanity->passed}, {"failures", m.sanity->failures}, {"detail", m.sanity->detail}};
       j["calibration"] = group_json(m.scores.calibration);
       j["heldout"] = group_json(m.scores.heldout);
       ojson f = ojson::object();
