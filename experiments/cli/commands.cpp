@@ -7,6 +7,7 @@ const std::vector<Command>& commands() {
       {"reproduce", "run the thesis tables and write results/ side by side with the thesis", cmd_reproduce},
       {"sweep", "run one experiment spec of your own (rows, ranges, products over any setting)", cmd_sweep},
       {"fidelity", "which readings and physics reproduce the thesis: the fidelity study", cmd_fidelity},
+      {"findings", "each finding of the thesis with gains tuned for this robot (searches)", cmd_findings},
       {"run", "one closed-loop trial (CPG + reflexes) under one condition", cmd_run},
       {"view", "a trial recording as one self-contained HTML replay page", cmd_view},
       {"learn", "learn the CPG from the walk file and write the gait file", cmd_learn},

@@ -26,6 +26,7 @@ int cmd_view(const Args& args);
 int cmd_reproduce(const Args& args);
 int cmd_sweep(const Args& args);
 int cmd_fidelity(const Args& args);
+int cmd_findings(const Args& args);
 int cmd_bench(const Args& args);
 int cmd_optimize(const Args& args);
 int cmd_scaling_laws(const Args& args);
