@@ -6,6 +6,7 @@
 
 #include "core/support_phase.hpp"
 #include "search/result_table.hpp"
+#include "sim/measure_registry.hpp"
 
 namespace walker {
 
@@ -13,18 +14,8 @@ nlohmann::ordered_json to_json(const TrialResult& r) {
   nlohmann::ordered_json j;
   j["status"] = to_string(r.status);
   j["fall_cause"] = r.fall_cause;
-  put_number(j, "walk_time_s", r.walk_time_s);
-  put_number(j, "distance_m", r.distance_m);
-  put_number(j, "mean_speed_mps", r.mean_speed_mps);
-  put_number(j, "lateral_m", r.lateral_m);
-  put_number(j, "heading_change_rad", r.heading_change_rad);
-  put_number(j, "turn_radius_m", r.turn_radius_m);
-  put_number(j, "cop_variance_N2", r.cop_variance_N2);
-  put_number(j, "tilt_roll_rms_rad", r.tilt_roll_rms_rad);
-  put_number(j, "tilt_pitch_rms_rad", r.tilt_pitch_rms_rad);
-  put_number(j, "tilt_roll_max_rad", r.tilt_roll_max_rad);
-  put_number(j, "tilt_pitch_max_rad", r.tilt_pitch_max_rad);
-  put_number(j, "energy_J", r.energy_J);
+  for (const Measure& m : measure_registry())
+    if (m.scope == MeasureScope::trial) put_number(j, m.name, m.of(r));
   j["steps_taken"] = r.steps_taken;
   j["physics_steps"] = r.physics_steps;
   return j;

@@ -160,6 +160,8 @@ TrialResult run_trial(const Hoap2Model& model, std::shared_ptr<const LearnedGait
   r.tilt_pitch_rms_rad = pitch.rms();
   r.tilt_roll_max_rad = roll_max;
   r.tilt_pitch_max_rad = pitch_max;
+  // Energy per weight and metre (dimensionless); the weight under this condition's gravity.
+  r.cost_of_transport = r.energy_J / (robot.total_mass_kg() * c.gravity_mps2 * std::abs(r.distance_m));
   return r;
 }
 

@@ -24,6 +24,7 @@ struct RecordOptions {
 enum class TrialStatus { walking, fell, diverged };
 const char* to_string(TrialStatus s);
 
+// The measured quantities, their units and how each is computed: sim/measure_registry.hpp.
 struct TrialResult {
   TrialStatus status = TrialStatus::walking;
   std::string fall_cause = "none";
@@ -37,6 +38,7 @@ struct TrialResult {
   double tilt_roll_rms_rad = 0.0, tilt_pitch_rms_rad = 0.0;
   double tilt_roll_max_rad = 0.0, tilt_pitch_max_rad = 0.0;
   double energy_J = 0.0;             // sum |tau omega| dt over the driven joints
+  double cost_of_transport = 0.0;    // energy_J / (m g |distance_m|)
   int steps_taken = 0;               // landings detected
   long physics_steps = 0;
   std::shared_ptr<TrialRecording> recording;  // only with RecordOptions::record

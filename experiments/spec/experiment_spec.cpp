@@ -4,8 +4,11 @@
 #include <set>
 
 #include "core/config_reader.hpp"
+#include "core/number_format.hpp"
+#include "core/reflex_registry.hpp"
 #include "experiments/spec/findings.hpp"
 #include "experiments/spec/sweep_axes.hpp"
+#include "sim/measure_registry.hpp"
 
 namespace walker {
 
@@ -19,8 +22,7 @@ const char* to_string(SpecKind k) {
 }
 
 const std::vector<std::string>& spec_measures() {
-  static const std::vector<std::string> m = {"walk_time_s", "cop_variance_N2", "turn_radius_m", "mean_speed_mps",
-                                             "distance_m",  "sum_force_N",     "best_frequency"};
+  static const std::vector<std::string> m = measure_names();
   return m;
 }
 
@@ -86,6 +88,11 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   s.assumptions = cfg.strings("assumptions");
   s.base = read_spec_base(cfg);
   s.measure = cfg.string("measure", "walk_time_s", spec_measures());
+  // A trial's measure needs trials; a row's, the kind whose runner computes it.
+  const Measure& measure = *find_measure(s.measure);
+  const std::string needs = measure.scope == MeasureScope::trial ? "trials" : measure.spec_kind;
+  if (kind != needs)
+    cfg.fail("measure", s.measure + " is computed only in specs of kind " + needs + " (this spec's kind is " + kind + ")");
   s.repeats = cfg.integer("repeats", 0, 0, 64);
   if (cfg.has("thesis")) {
     ConfigReader t = cfg.child("thesis");

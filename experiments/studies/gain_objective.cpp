@@ -19,6 +19,7 @@
 #include "search/trial_json.hpp"
 #include "sim/condition.hpp"
 #include "sim/hoap2_model.hpp"
+#include "sim/measure_registry.hpp"
 
 namespace walker {
 
@@ -210,47 +211,31 @@ std::vector<ParamRow> condition_product(const std::vector<std::pair<std::string,
   return rows;
 }
 
-namespace {
-
-// A TrialResult through the MPI layer and back, exactly: every double as JSON (shortest
-// round trip; NaN as null), the rest as they are. No recording (run_trials records none).
+// A TrialResult through the MPI layer and back, exactly: every measure the kernel fills
+// (sim/measure_registry.hpp) as JSON (shortest round trip; NaN as null), the rest as they are.
+// No recording (run_trials records none).
 nlohmann::json trial_to_wire(const TrialResult& r) {
-  auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  return {{"status", static_cast<int>(r.status)}, {"fall_cause", r.fall_cause}, {"walk_time_s", num(r.walk_time_s)},
-          {"distance_m", num(r.distance_m)}, {"mean_speed_mps", num(r.mean_speed_mps)}, {"lateral_m", num(r.lateral_m)},
-          {"heading_change_rad", num(r.heading_change_rad)}, {"turn_radius_m", num(r.turn_radius_m)},
-          {"cop_variance_N2", num(r.cop_variance_N2)}, {"tilt_roll_rms_rad", num(r.tilt_roll_rms_rad)},
-          {"tilt_pitch_rms_rad", num(r.tilt_pitch_rms_rad)}, {"tilt_roll_max_rad", num(r.tilt_roll_max_rad)},
-          {"tilt_pitch_max_rad", num(r.tilt_pitch_max_rad)}, {"energy_J", num(r.energy_J)},
-          {"steps_taken", r.steps_taken}, {"physics_steps", r.physics_steps}};
+  nlohmann::json j = {{"status", static_cast<int>(r.status)}, {"fall_cause", r.fall_cause},
+                      {"steps_taken", r.steps_taken}, {"physics_steps", r.physics_steps}};
+  for (const Measure& m : measure_registry())
+    if (m.field) j[m.name] = std::isnan(r.*m.field) ? nlohmann::json() : nlohmann::json(r.*m.field);
+  return j;
 }
 
 TrialResult trial_from_wire(const nlohmann::json& j) {
-  auto num = [&](const char* k) { return j.at(k).is_null() ? std::nan("") : j.at(k).get<double>(); };
   TrialResult r;
   r.status = static_cast<TrialStatus>(j.at("status").get<int>());
   r.fall_cause = j.at("fall_cause").get<std::string>();
-  r.walk_time_s = num("walk_time_s");
-  r.distance_m = num("distance_m");
-  r.mean_speed_mps = num("mean_speed_mps");
-  r.lateral_m = num("lateral_m");
-  r.heading_change_rad = num("heading_change_rad");
-  r.turn_radius_m = num("turn_radius_m");
-  r.cop_variance_N2 = num("cop_variance_N2");
-  r.tilt_roll_rms_rad = num("tilt_roll_rms_rad");
-  r.tilt_pitch_rms_rad = num("tilt_pitch_rms_rad");
-  r.tilt_roll_max_rad = num("tilt_roll_max_rad");
-  r.tilt_pitch_max_rad = num("tilt_pitch_max_rad");
-  r.energy_J = num("energy_J");
+  for (const Measure& m : measure_registry())
+    if (m.field) r.*m.field = j.at(m.name).is_null() ? std::nan("") : j.at(m.name).get<double>();
   r.steps_taken = j.at("steps_taken").get<int>();
   r.physics_steps = j.at("physics_steps").get<long>();
   return r;
 }
 
-}  // namespace
 
 std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context,
-                                    int threads) {
+                                    int threads, const std::function<void(std::size_t)>& on_done) {
   if (distributed_active() && !inside_distributed_row() && !omp_in_parallel()) {
     // Under mpirun the finalists and re-evaluations spread over the ranks like any batch.
     std::vector<ParamRow> rows(setups.size());
@@ -266,6 +251,7 @@ std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const
       if (is_error(e)) throw std::runtime_error(e.status.substr(std::min<std::size_t>(7, e.status.size())));
       out.push_back(trial_from_wire(e.detail));
     }
+    if (on_done) on_done(out.size());
     return out;
   }
   std::vector<TrialResult> out(setups.size());
@@ -276,6 +262,7 @@ std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const
     try {
       const TrialSetup& s = setups[static_cast<std::size_t>(i)];
       out[static_cast<std::size_t>(i)] = run_trial(hoap2_model(), context.gait, s);
+      if (on_done) on_done(1);
     } catch (...) {
 #pragma omp critical(walker_run_trials)
       if (!failure) failure = std::current_exception();

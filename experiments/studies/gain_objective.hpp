@@ -25,6 +25,7 @@
 // rank walks of similar length: the distance is the tie-breaker among full walks.
 // Over K conditions the scores are aggregated by their mean (or min).
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -192,10 +193,19 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
 GainSearchOutcome evaluate_candidates(const GainSearchSpec& spec, const std::vector<ParamRow>& candidates,
                                       const TrialContext& context, bool check_only_if_walks = false);
 
-// Runs the setups (in parallel, `threads`, 0 = all) and returns their results in order.
-std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context, int threads);
+// A TrialResult through the MPI layer and back, exactly (no recording): its status, fall
+// cause, counts and every measure the kernel fills (sim/measure_registry.hpp).
+nlohmann::json trial_to_wire(const TrialResult& r);
+TrialResult trial_from_wire(const nlohmann::json& j);
 
-// {space, conditions, base, objective, optimizer, finalists, best, reevaluation[, history]}.
+// Runs the setups (in parallel, `threads`, 0 = all) and returns their results in order;
+// on_done(n), if given, hears of finished trials (from any thread).
+std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context, int threads,
+                                    const std::function<void(std::size_t)>& on_done = {});
+
+// {space, conditions, base, objective, optimizer, finalists, best, reevaluation[, history]};
+// best holds the winner's params, scores and per_condition[i] {condition, setup (the setup its
+// final trial ran), score, trial}.
 // The history has one compact row per evaluation: index, phase, local_start, params, score,
 // status, walk_time_s (one per condition).
 nlohmann::ordered_json to_json(const GainSearchOutcome& outcome, const GainSearchSpec& spec, bool with_history);

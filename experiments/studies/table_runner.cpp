@@ -13,6 +13,7 @@
 #include "search/scaling_fit.hpp"
 #include "search/sweep_runner.hpp"
 #include "search/trial_json.hpp"
+#include "sim/measure_registry.hpp"
 #include "sim/stand.hpp"
 #include "sim/trial.hpp"
 
@@ -155,8 +156,9 @@ ojson repeat_json(const Evaluation& e, double start_phase_rad, const std::string
   r["start_phase_rad"] = start_phase_rad;
   r["status"] = e.status;
   r["walk_time_s"] = walk_time_cell(e);
-  for (const char* key : {"distance_m", "turn_radius_m", "cop_variance_N2"})
-    r[key] = e.detail.contains(key) ? ojson(e.detail[key]) : ojson(nullptr);
+  for (const Measure& m : measure_registry())
+    if (m.repeat_column && m.name != "walk_time_s")
+      r[m.name] = e.detail.contains(m.name) ? ojson(e.detail[m.name]) : ojson(nullptr);
   if (e.detail.contains("fall_cause")) r["fall_cause"] = e.detail["fall_cause"];
   if (!r.contains(measure)) r[measure] = e.detail.contains(measure) ? ojson(e.detail[measure]) : ojson(nullptr);
   return r;

@@ -4,10 +4,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 
 #include "experiments/studies/gain_objective.hpp"
 #include "core/gait_file.hpp"
+#include "sim/measure_registry.hpp"
 
 namespace walker {
 namespace {
@@ -259,6 +261,33 @@ TEST(GainObjective, EvaluateCandidatesRunsTheFinalStepsOnly) {
   outside.values = {{"B_ankle", 30.0}};
   EXPECT_THROW(evaluate_candidates(spec, {outside}, ctx), std::invalid_argument);
   EXPECT_THROW(evaluate_candidates(spec, {}, ctx), std::invalid_argument);
+}
+
+TEST(GainObjective, TheWireCarriesEveryMeasureExactly) {
+  // Under MPI a trial's result crosses as JSON: every field measure of the registry, bit for bit
+  // (a NaN too), and nothing else is lost.
+  TrialResult r;
+  r.status = TrialStatus::fell;
+  r.fall_cause = "tilted";
+  r.steps_taken = 7;
+  r.physics_steps = 1234;
+  double v = 0.1;
+  for (const Measure& m : measure_registry())
+    if (m.field) r.*m.field = (v = v * 3.3 + 1.0 / 3.0);
+  r.turn_radius_m = std::nan("");
+  const nlohmann::json wire = trial_to_wire(r);
+  const TrialResult back = trial_from_wire(nlohmann::json::parse(wire.dump()));
+  EXPECT_EQ(back.status, r.status);
+  EXPECT_EQ(back.fall_cause, r.fall_cause);
+  EXPECT_EQ(back.steps_taken, 7);
+  EXPECT_EQ(back.physics_steps, 1234);
+  for (const Measure& m : measure_registry()) {
+    if (!m.field) continue;
+    EXPECT_TRUE(wire.contains(m.name)) << m.name;
+    const double a = r.*m.field, b = back.*m.field;
+    EXPECT_EQ(std::memcmp(&a, &b, sizeof a), 0) << m.name << ": " << a << " vs " << b;
+  }
+  EXPECT_TRUE(wire.contains("cost_of_transport"));
 }
 
 }  // namespace

@@ -132,3 +132,28 @@ TEST(TableRunner, FragileRowsHaveAResumableCheckpointOfTheirOwn) {
   EXPECT_FALSE(std::filesystem::exists(o.checkpoint_path + ".fragile"));
   std::filesystem::remove_all(dir);
 }
+
+TEST(TableRunner, EnergyAndCostOfTransportAreMeasuresATableCanReport) {
+  // energy_J existed but could not be a table's measure; through the registry it and the cost of
+  // transport are: the median over the start phases, each repeat's value beside its walk time.
+  for (const char* measure : {"energy_J", "cost_of_transport"}) {
+    const ExperimentSpec s = spec_from(std::string(R"({"id": "e", "base": {"condition": {"speed": 1.1, "duration_s": 3}},
+      "rows": [{"amplitude": 1.0}, {"amplitude": 0.8}], "repeats": 3, "measure": ")") + measure + "\"}");
+    TableRunOptions o;
+    o.threads = 2;
+    o.show_progress = false;
+    const TableRunOutput out = run_tables({s}, nlohmann::json::array(), gait(), o);
+    for (const auto& row : out.tables[0]["rows"]) {
+      std::vector<double> v;
+      for (const auto& r : row["repeats"]) {
+        ASSERT_TRUE(r.contains(measure)) << measure;
+        v.push_back(r[measure].get<double>());
+      }
+      std::sort(v.begin(), v.end());
+      EXPECT_EQ(row["compare"]["ours"].get<double>(), v[1]) << measure;
+      EXPECT_TRUE(row["result"].contains("cost_of_transport"));
+      EXPECT_GT(v[0], 0.0);
+    }
+    EXPECT_EQ(out.tables[0]["measure"], measure);
+  }
+}
