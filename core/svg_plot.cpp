@@ -32,6 +32,11 @@ std::string escape(const std::string& s) {
   return out;
 }
 
+std::string dash_attribute(const PlotSeries& s) {
+  if (!s.dash_array.empty()) return " stroke-dasharray=\"" + escape(s.dash_array) + "\"";
+  return s.dashed ? " stroke-dasharray=\"6,4\"" : "";
+}
+
 // Ticks at 1, 2 or 5 x 10^k covering [lo, hi] with about `target` intervals.
 std::vector<double> nice_ticks(double lo, double hi, int target, int& decimals) {
   const double raw = (hi - lo) / target;
@@ -135,7 +140,7 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
     const std::size_t n = std::min(s.x.size(), s.y.size());
     if (s.line) {
       o << "<polyline fill=\"none\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << fixed_text(s.width_px, 1) << "\""
-        << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << " points=\"";
+        << dash_attribute(s) << " points=\"";
       bool first = true;
       for (std::size_t i = 0; i < n; ++i) {
         if (p.log_x && !(s.x[i] > 0)) continue;
@@ -159,8 +164,13 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
       if (s.line)
         o << "<line x1=\"" << fixed_text(lx) << "\" y1=\"" << fixed_text(ly - 4) << "\" x2=\"" << fixed_text(lx + 22) << "\" y2=\"" << fixed_text(ly - 4)
           << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << fixed_text(s.width_px, 1) << "\""
-          << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>";
+          << dash_attribute(s) << "/>";
       if (!s.marker.empty()) marker(s, lx + 11, ly - 4);
+      if (!s.legend_marker.empty()) {
+        PlotSeries shown = s;
+        shown.marker = s.legend_marker;
+        marker(shown, lx + 11, ly - 4);
+      }
       o << "<text x=\"" << fixed_text(lx + 28) << "\" y=\"" << fixed_text(ly) << "\" font-size=\"11\">" << escape(s.label) << "</text>\n";
       ++k;
     }
@@ -177,7 +187,7 @@ void render_panel(std::ostringstream& o, const PlotSpec& p, double ox, double oy
     if (s.label.empty()) continue;
     o << "<line x1=\"" << fixed_text(lx) << "\" y1=\"" << fixed_text(ly - 4) << "\" x2=\"" << fixed_text(lx + 22) << "\" y2=\""
       << fixed_text(ly - 4) << "\" stroke=\"" << escape(s.color) << "\" stroke-width=\"" << fixed_text(s.width_px, 1) << "\""
-      << (s.dashed ? " stroke-dasharray=\"6,4\"" : "") << "/>";
+      << dash_attribute(s) << "/>";
     o << "<text x=\"" << fixed_text(lx + 28) << "\" y=\"" << fixed_text(ly) << "\" font-size=\"11\">" << escape(s.label)
       << "</text>\n";
     ly += 15;

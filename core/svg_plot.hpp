@@ -19,6 +19,8 @@ struct PlotSeries {
   bool dashed = false;
   bool line = true;     // false: markers only
   std::string marker = "";  // "", "circle" (filled), "ring" (open circle) or "triangle"
+  std::string dash_array = "";  // an SVG stroke-dasharray ("6,3"); wins over `dashed`
+  std::string legend_marker = "";  // a marker drawn in the legend only (as `marker`)
 };
 
 struct PlotSpec {

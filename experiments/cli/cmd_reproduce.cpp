@@ -17,16 +17,25 @@ int cmd_reproduce(const Args& argv) {
        OptionSpec::text("specs", d.specs_dir, "folder of experiment specs, one per thesis table id"),
        OptionSpec::text("only", "", "comma-separated thesis table ids to run (the report keeps the others' last results)"),
        OptionSpec::text("beside", "", "another reproduce's output folder, shown beside ours in REPORT.md"),
-       OptionSpec::flag("list", "only list the thesis tables and whether each spec reads"),
+       OptionSpec::flag("list", "only list the thesis tables, whether each spec reads, and the reflexes its rows use"),
        OptionSpec::text("replays", "sections", "replay pages of the thesis's best rows (experiments/report/replays.hpp): sections, all, none"),
        OptionSpec::text("three_js", d.three_js_path, "three.js inlined into the replay pages (Debian libjs-three)")},
       batch_options(d));
   const CliArgs args(argv, specs);
+  std::string slope_reflexes = "see --list";
+  if (args.help()) {
+    try {  // from the spec itself, so that the help cannot drift from it
+      slope_reflexes = spec_reflexes(load_specs(resolve_data_path(args.text("specs")), {"slope"}).at(0));
+    } catch (const std::exception&) {
+    }
+  }
   if (print_help_if_asked(args, "walker reproduce [options] [model settings]",
                           "Run the spec of every thesis table and write <out>/<id>.json and <out>/REPORT.md\n"
                           "with the thesis's values beside ours and the thesis's findings checked. Rows run in\n"
                           "parallel; results do not depend on the thread count. Model settings (readings,\n"
-                          "scales, controller, physics) apply to every row, e.g. --physics webots.",
+                          "scales, controller, physics) apply to every row, e.g. --physics webots.\n"
+                          "--list names the reflexes of each table's rows (the slope table: " + slope_reflexes + ");\n"
+                          "experiments/README.md lists them too.",
                           specs))
     return 0;
   ReproduceRequest r;
@@ -51,7 +60,7 @@ int cmd_reproduce(const Args& argv) {
     for (const auto& id : ids) {
       std::string state = "spec ready";
       try {
-        load_specs(dir, {id});
+        state += "; reflexes: " + spec_reflexes(load_specs(dir, {id}).at(0));
         ++ready;
       } catch (const ConfigError& e) {
         state = std::string("spec error: ") + e.what();

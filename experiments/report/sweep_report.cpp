@@ -6,6 +6,7 @@
 #include <map>
 #include <set>
 #include <sstream>
+#include <tuple>
 
 #include "sim/trial_setup.hpp"
 
@@ -16,6 +17,8 @@ namespace {
 using ojson = nlohmann::ordered_json;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 const char* const kColors[] = {"#1f77b4", "#ff7f0e", "#2ca02c", "#9467bd", "#8c564b", "#e377c2", "#7f7f7f", "#17becf"};
+// One dash pattern per series: lines that lie on top of each other still show each other.
+const char* const kDashes[] = {"", "7,3", "2,2", "9,3,2,3", "4,4", "12,4", "1,3", "6,2,2,2"};
 
 std::string cell(const ojson& v) {
   if (v.is_null()) return "–";
@@ -44,22 +47,41 @@ PlotSpec sweep_panel(const ojson& table) {
   p.title = table.value("title", "").empty() ? table.value("id", "") : table.value("title", "");
   p.y_label = measure == "walk_time_s" ? "walk time [s] (median over start phases)" : measure;
   p.legend_below = true;
-  // The x axis: the first swept number setting. Another swept setting groups the rows into series
-  // when it takes several values at one x; one zipped to x (a value per x) does not.
+  const ojson figure = table.value("figure", ojson::object());
+  auto distinct = [&](const std::string& name) {
+    std::set<std::string> v;
+    for (const auto& row : table["rows"]) v.insert(row["values"].value(name, ojson()).dump());
+    return v.size();
+  };
+  // The x axis: the spec's figure.x, else the first swept number setting with more than two
+  // values (so that a product written speed-first still puts the gain on x), else the first
+  // swept number setting.
   std::vector<std::string> swept;
-  std::string x_name;
-  for (const auto& n : table.value("swept", ojson::array())) {
-    const std::string name = n.get<std::string>();
-    const Setting* s = trial_registry()->find(name);
-    if (x_name.empty() && s && s->kind == SettingKind::number) x_name = name;
-    else swept.push_back(name);
-  }
+  for (const auto& n : table.value("swept", ojson::array())) swept.push_back(n.get<std::string>());
+  std::string x_name = figure.value("x", "");
+  for (int pass = 0; pass < 2 && x_name.empty(); ++pass)
+    for (const auto& name : swept) {
+      const Setting* s = trial_registry()->find(name);
+      if (s && s->kind == SettingKind::number && (pass == 1 || distinct(name) > 2)) {
+        x_name = name;
+        break;
+      }
+    }
+  // The series: figure.series, else every other swept setting that takes several values at one
+  // x (one zipped to x, a value per x, does not split them).
   std::vector<std::string> group_names;
-  for (const auto& name : swept) {
-    std::map<std::string, std::set<std::string>> at_x;
-    for (const auto& row : table["rows"])
-      at_x[x_name.empty() ? "" : row["values"].value(x_name, ojson()).dump()].insert(row["values"].value(name, ojson()).dump());
-    if (std::any_of(at_x.begin(), at_x.end(), [](const auto& kv) { return kv.second.size() > 1; })) group_names.push_back(name);
+  if (figure.contains("series")) {
+    const ojson& g = figure["series"];
+    if (g.is_string()) group_names.push_back(g.get<std::string>());
+    else for (const auto& n : g) group_names.push_back(n.get<std::string>());
+  } else {
+    for (const auto& name : swept) {
+      if (name == x_name) continue;
+      std::map<std::string, std::set<std::string>> at_x;
+      for (const auto& row : table["rows"])
+        at_x[x_name.empty() ? "" : row["values"].value(x_name, ojson()).dump()].insert(row["values"].value(name, ojson()).dump());
+      if (std::any_of(at_x.begin(), at_x.end(), [](const auto& kv) { return kv.second.size() > 1; })) group_names.push_back(name);
+    }
   }
   const Setting* xs = x_name.empty() ? nullptr : trial_registry()->find(x_name);
   p.x_label = xs ? x_name + " [" + xs->unit + "]" : "row";
@@ -67,6 +89,8 @@ PlotSpec sweep_panel(const ojson& table) {
   std::map<std::string, std::size_t> group_index;
   std::vector<std::vector<const ojson*>> groups;
   std::vector<std::string> group_labels;
+  std::set<std::string> points;  // (series, x): two rows on one point hide each other
+  bool overlap = false;
   int walking = 0, rows = 0;
   for (const auto& row : table["rows"]) {
     std::string g;
@@ -78,10 +102,12 @@ PlotSpec sweep_panel(const ojson& table) {
       const double x = row["values"][x_name].get<double>();
       xmin = std::min(xmin, x), xmax = std::max(xmax, x);
     }
+    if (xs) overlap = overlap || !points.insert(g + "\n" + row["values"].value(x_name, ojson()).dump()).second;
     walking += row.value("status", "") == "walking" ? 1 : 0;
     ++rows;
   }
-  p.log_x = xs && xmin > 0 && (xs->log_scale || xmax / xmin > 100.0);
+  const bool auto_log = xs && xmin > 0 && (xs->log_scale || xmax / xmin > 100.0);
+  p.log_x = figure.contains("log_x") ? figure["log_x"].get<bool>() && xs && xmin > 0 : auto_log;
   p.legend_columns = 2;
   if (measure == "walk_time_s") {
     double longest = 0;
@@ -92,11 +118,15 @@ PlotSpec sweep_panel(const ojson& table) {
     return xs && row["values"].contains(x_name) ? row["values"][x_name].get<double>() : row["row"].get<double>();
   };
   const bool many = groups.size() > 8;
+  bool any_on = false, any_off = false;
   for (std::size_t gi = 0; gi < groups.size() && gi < 8; ++gi) {
     const std::string color = kColors[gi % 8];
-    const std::string name = group_labels[gi].empty() ? "ours" : group_labels[gi];
-    PlotSeries line{"", {}, {}, color, 1.2, false}, on{name + ": walks on", {}, {}, color, 1.2, false},
-        off{name + ": falls", {}, {}, color, 1.2, false}, thesis{"", {}, {}, "#d62728", 1.2, true};
+    // One legend entry per series: its line (dashed its own way, so that series on top of each
+    // other stay visible) with a filled marker; filled and open are explained once, below.
+    PlotSeries line{group_labels[gi].empty() ? "ours" : group_labels[gi], {}, {}, color, 1.2, false};
+    line.dash_array = kDashes[gi % 8];
+    line.legend_marker = "circle";
+    PlotSeries on{"", {}, {}, color, 1.2, false}, off{"", {}, {}, color, 1.2, false}, thesis{"", {}, {}, "#d62728", 1.2, true};
     on.line = off.line = false;
     on.marker = "circle";
     off.marker = "ring";
@@ -111,15 +141,26 @@ PlotSpec sweep_panel(const ojson& table) {
       if (std::isfinite(t)) thesis.x.push_back(x), thesis.y.push_back(t);
     }
     if (!thesis.x.empty()) thesis.label = group_labels[gi].empty() ? "thesis" : "thesis, " + group_labels[gi];
-    if (on.x.empty()) on.label.clear();  // no legend entry for what is not drawn
-    if (off.x.empty()) off.label.clear();
+    any_on = any_on || !on.x.empty();
+    any_off = any_off || !off.x.empty();
     p.series.push_back(line);
     p.series.push_back(on);
     p.series.push_back(off);
     if (!thesis.x.empty()) p.series.push_back(thesis);
   }
-  if (rows > 0 && walking == 0) p.note = "every row fell: none walked the whole trial";
-  if (many) p.note += std::string(p.note.empty() ? "" : "; ") + "first 8 of " + std::to_string(groups.size()) + " groups shown";
+  // The key to the markers, once, in black.
+  for (const auto& [shown, marker, label] : {std::tuple{any_on, "circle", "filled: walks on"}, std::tuple{any_off, "ring", "open: falls"}}) {
+    if (!shown) continue;
+    PlotSeries key{label, {}, {}, "#000000", 1.2, false};
+    key.line = false;
+    key.marker = marker;
+    p.series.push_back(key);
+  }
+  auto add_note = [&](const std::string& n) { p.note += (p.note.empty() ? "" : "; ") + n; };
+  if (rows > 0 && walking == 0) add_note("every row fell: none walked the whole trial");
+  if (many)
+    add_note("first 8 of " + std::to_string(groups.size()) + " series shown (choose x and series: the spec's \"figure\")");
+  if (overlap) add_note("several rows share a point: choose x and series with the spec's \"figure\"");
   return p;
 }
 

@@ -1,8 +1,11 @@
 #pragma once
-// The figure and the report of one table: the measure against the swept parameter (a log axis
-// where the setting spans decades), one series per combination of the other swept settings,
-// filled markers for rows that walk on and open ones for falls, the thesis's values dashed
-// where the table has them, and a note when every trial fell.
+// The figure and the report of one table: the measure against a swept number setting (the
+// spec's "figure": {"x"}, else the first swept number setting with more than two values, else
+// the first), a log axis where it spans decades (or as "log_x" says), one series per
+// combination of the other swept settings that vary at one x (or of "series"), each with its own
+// colour and dash and one legend entry; filled markers for rows that walk on, open ones for
+// falls (explained once in the legend), the thesis's values dashed where the table has them, and
+// a note when every trial fell, when series are left out or when rows share a point.
 #include <string>
 #include <vector>
 

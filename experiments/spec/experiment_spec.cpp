@@ -55,6 +55,41 @@ double checked_value(ConfigReader& row, const std::string& key, const nlohmann::
   return scratch.value(key);
 }
 
+std::string swept_list(const ExperimentSpec& s) {
+  std::string list;
+  for (const std::string& n : s.swept) list += (list.empty() ? "" : ", ") + n;
+  return list.empty() ? "none" : list;
+}
+
+// "figure": {"x": a swept number setting, "series": a swept setting or a list of them, "log_x":
+// bool}, each checked against the rows; kept as written.
+nlohmann::json read_spec_figure(ConfigReader f, const ExperimentSpec& s) {
+  auto swept = [&](const std::string& n) { return std::find(s.swept.begin(), s.swept.end(), n) != s.swept.end(); };
+  std::string x;
+  if (f.has("x")) {
+    x = f.string("x", "");
+    const Setting* st = trial_registry()->find(x);
+    if (!swept(x) || !st || st->kind != SettingKind::number)
+      f.fail("x", "'" + x + "' is not a number setting the rows vary (they vary: " + swept_list(s) + ")");
+  }
+  std::vector<std::string> series;
+  if (f.has("series")) {
+    series = f.node().at("series").is_array() ? f.strings("series") : std::vector<std::string>{f.string("series", "")};
+    for (const std::string& n : series) {
+      if (!swept(n)) f.fail("series", "'" + n + "' is not a setting the rows vary (they vary: " + swept_list(s) + ")");
+      if (n == x) f.fail("series", "'" + n + "' is the x axis already");
+    }
+  }
+  const bool log_x = f.boolean("log_x", false);
+  if (log_x && f.has("log_x")) {
+    if (x.empty()) f.fail("log_x", "name the x setting too (\"x\")");
+    for (const SpecRow& r : s.rows)
+      for (const auto& [name, v] : r.values)
+        if (name == x && !(v > 0.0)) f.fail("log_x", "a log axis needs " + x + " > 0 (row '" + r.label + "' has " + shortest_text(v) + ")");
+  }
+  return f.node();
+}
+
 }  // namespace
 
 nlohmann::json read_spec_base(ConfigReader& cfg) {
@@ -74,7 +109,7 @@ TrialSetup apply_spec_base(const TrialSetup& model, const nlohmann::json& base, 
 ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::string& file) {
   ConfigReader cfg(doc, file);
   // The optional sections, declared up front so that an unknown key's message lists them too.
-  cfg.allow({"thesis", "sweep", "findings"});
+  cfg.allow({"thesis", "sweep", "findings", "figure"});
   ExperimentSpec s;
   s.path = file;
   s.source = cfg.node();
@@ -149,6 +184,7 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
     for (const auto& [name, v] : r.values)
       if (std::find(s.swept.begin(), s.swept.end(), name) == s.swept.end()) s.swept.push_back(name);
   }
+  if (cfg.has("figure")) s.figure = read_spec_figure(cfg.child("figure"), s);
   if (cfg.has("findings")) {
     s.findings = cfg.node().at("findings");
     cfg.allow({"findings"});
@@ -168,6 +204,31 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
                         "does nothing in any row (" + setups.front().why_idle(st.name) + ")");
   }
   return s;
+}
+
+std::string spec_reflexes(const ExperimentSpec& spec) {
+  std::vector<TrialSetup> rows;
+  for (std::size_t i = 0; i < spec.rows.size(); ++i) rows.push_back(row_setup(spec, i, TrialSetup{}));
+  std::string out;
+  for (const ReflexDecl& d : reflex_registry()) {
+    std::size_t on = 0;
+    std::vector<std::string> variants;
+    for (const TrialSetup& r : rows) {
+      if (!r.flag(d.name)) continue;
+      ++on;
+      for (const Setting& st : d.settings)
+        if (st.section == "variants") {
+          const std::string v = r.choice(st.name);
+          if (std::find(variants.begin(), variants.end(), v) == variants.end()) variants.push_back(v);
+        }
+    }
+    if (on == 0) continue;
+    std::string item = d.name;
+    for (std::size_t k = 0; k < variants.size(); ++k) item += (k == 0 ? " " : "/") + variants[k];
+    if (on < rows.size()) item += " (" + std::to_string(on) + " of " + std::to_string(rows.size()) + " rows)";
+    out += (out.empty() ? "" : ", ") + item;
+  }
+  return out.empty() ? "none" : out;
 }
 
 ExperimentSpec read_experiment_spec(const std::string& path) {

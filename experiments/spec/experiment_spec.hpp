@@ -18,7 +18,8 @@
 //     "thesis": {"table": "ankle_reflex_proportional", "key": "walk_time_s"},   row i vs thesis row i
 //     "findings": [...],                       experiments/spec/findings.hpp
 //     "frequency_grid": [0.4, ...],            best_frequency: speeds tried per row
-//     "quick_duration_s": 3                    --quick: trial length
+//     "quick_duration_s": 3,                   --quick: trial length
+//     "figure": {"x": "B", "series": ["ankle_c"], "log_x": true}   the figure's axes (all optional)
 //   }
 // Row values are numbers, booleans for switches, strings for choices; a row may also hold
 // "label", "thesis_value" (the thesis's own value where its table is not row by row), and for
@@ -61,6 +62,10 @@ struct ExperimentSpec {
   nlohmann::json findings = nlohmann::json::array();
   std::vector<double> frequency_grid;
   double quick_duration_s = 4.0;
+  // "figure" as written (null: none): the swept number setting on x, the swept settings whose
+  // values make the series, a log x axis; the figure's own defaults for what it leaves out
+  // (experiments/report/sweep_report.hpp). Checked against the rows here, copied into the table.
+  nlohmann::json figure;
   std::string path;                    // the file
   nlohmann::json source;               // the file as read, for hashing and the result table
 };
@@ -83,7 +88,13 @@ nlohmann::json read_spec_base(ConfigReader& cfg);
 // `model`, then `base` (as read_spec_base returned it); `file` names the spec in errors.
 TrialSetup apply_spec_base(const TrialSetup& model, const nlohmann::json& base, const std::string& file);
 
-// Measures a spec may name (TrialResult fields, and the stand/best-frequency results).
+// The reflexes a spec's rows switch on, in registry order, each with its variant:
+// "ankle eq17, knee eq20, sagittal, torso"; one on in some rows only says in how many ("hip (2 of
+// 5 rows)"), variants that differ between rows are listed ("ankle eq15/eq17"); "none" for the CPG
+// alone. For `walker reproduce --list` and the table of reflexes in experiments/README.md.
+std::string spec_reflexes(const ExperimentSpec& spec);
+
+// Measures a spec may name: every measure of sim/measure_registry.hpp.
 const std::vector<std::string>& spec_measures();
 
 }  // namespace walker

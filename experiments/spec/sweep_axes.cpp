@@ -1,9 +1,25 @@
 #include "experiments/spec/sweep_axes.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
+#include "core/number_format.hpp"
+
 namespace walker {
+
+namespace {
+
+// The double nearest to x written with 12 significant digits.
+double sweep_rounded_12(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.12g", x);
+  return std::strtod(text, nullptr);
+}
+
+}  // namespace
 
 std::vector<double> range_values(double from, double to, int steps, bool log) {
   if (steps < 1) throw std::invalid_argument("steps must be >= 1");
@@ -12,10 +28,27 @@ std::vector<double> range_values(double from, double to, int steps, bool log) {
   for (int i = 0; i < steps; ++i) {
     const double u = steps == 1 ? 0.0 : static_cast<double>(i) / (steps - 1);
     double x = log ? std::exp(std::log(from) + u * (std::log(to) - std::log(from))) : from + u * (to - from);
+    x = sweep_rounded_12(x);
     if (i == 0) x = from;
     if (i == steps - 1 && steps > 1) x = to;
     v.push_back(x);
   }
+  return v;
+}
+
+std::vector<double> snapped_125_values(double from, double to) {
+  if (!(from > 0.0 && to > 0.0)) throw std::invalid_argument("snap needs from > 0 and to > 0");
+  const double lo = std::min(from, to), hi = std::max(from, to);
+  std::vector<double> v;
+  for (int k = static_cast<int>(std::floor(std::log10(lo))) - 1; k <= static_cast<int>(std::ceil(std::log10(hi))); ++k)
+    for (int m : {1, 2, 5}) {
+      // Parsed from its text: exactly the double that "2e-05" reads as.
+      const double x = std::strtod((std::to_string(m) + "e" + std::to_string(k)).c_str(), nullptr);
+      if (x >= lo * (1 - 1e-12) && x <= hi * (1 + 1e-12)) v.push_back(x);
+    }
+  if (v.empty())
+    throw std::invalid_argument("no value 1, 2 or 5 x 10^k lies between " + shortest_text(from) + " and " + shortest_text(to));
+  if (from > to) std::reverse(v.begin(), v.end());
   return v;
 }
 
@@ -69,15 +102,23 @@ std::vector<SweepRow> expand_sweep(ConfigReader node) {
   ConfigReader range = node.child(key);
   range.require("from");
   range.require("to");
-  range.require("steps");
+  // "snap": "1-2-5" picks the round values between from and to instead of `steps` of them.
+  const bool snapped = range.has("snap");
+  if (snapped && range.has("steps"))
+    range.fail("steps", "does nothing beside \"snap\" (the 1, 2, 5 x 10^k between from and to are the values)");
+  if (!snapped) range.require("steps");
   const double from = range.number("from", 0, -1e300, 1e300);
   const double to = range.number("to", 0, -1e300, 1e300);
-  const int steps = range.integer("steps", 2, 1, 100000);
+  const int steps = snapped ? 0 : range.integer("steps", 2, 1, 100000);
   const bool log = range.boolean("log", false);
+  if (snapped) {
+    range.string("snap", "1-2-5", {"1-2-5"});
+    if (!log) range.fail("snap", "1-2-5 steps are a log range's: add \"log\": true");
+  }
   range.finish();
   std::vector<double> values;
   try {
-    values = range_values(from, to, steps, log);
+    values = snapped ? snapped_125_values(from, to) : range_values(from, to, steps, log);
   } catch (const std::invalid_argument& e) {
     node.fail(key, e.what());
   }

@@ -2,6 +2,7 @@
 // The rows a spec's "sweep" generates. A sweep node is one of
 //   {"<setting>": [v1, v2, ...]}                               a list of values
 //   {"<setting>": {"from": a, "to": b, "steps": n, "log": true}}  n values from a to b (log: geometric)
+//   {"<setting>": {"from": a, "to": b, "log": true, "snap": "1-2-5"}}  the values 1, 2, 5 x 10^k in [a, b]
 //   {"product": [node, node, ...]}                             every combination, the last varying fastest
 //   {"zip": [node, node, ...]}                                 element by element (equal lengths)
 // Values stay JSON (numbers, booleans, choice names); the spec reader checks them against the
@@ -22,7 +23,13 @@ using SweepRow = std::vector<std::pair<std::string, nlohmann::json>>;
 std::vector<SweepRow> expand_sweep(ConfigReader node);
 
 // n values from `from` to `to`, evenly spaced, or geometrically when log (needs from, to > 0);
-// the ends are exact. n = 1 gives `from`.
+// the ends are exact, the values between rounded to 12 significant digits, so that they are the
+// numbers they print as (1e-4, not 9.999999999999991e-05: labels, tables, configs). n = 1 gives
+// `from`.
 std::vector<double> range_values(double from, double to, int steps, bool log);
+
+// Every 1, 2 or 5 x 10^k within [from, to] (both > 0), from `from`'s end towards `to`'s; throws
+// std::invalid_argument when there is none.
+std::vector<double> snapped_125_values(double from, double to);
 
 }  // namespace walker

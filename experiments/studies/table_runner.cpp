@@ -369,6 +369,7 @@ ojson table_json(const ExperimentSpec& s, const nlohmann::json& thesis_tables, c
   table["quick"] = o.quick;
   table["repeats"] = s.kind == SpecKind::trials ? repeats_for(s, o) : 1;
   table["swept"] = s.swept;
+  if (!s.figure.is_null()) table["figure"] = s.figure;  // the spec's choice of axes, for the figure
   table["base"] = s.base;
   ojson out_rows = ojson::array();
   Agreement agreement;

@@ -57,6 +57,22 @@ TEST(SvgPlot, GridPlacesOnePanelPerPlot) {
   EXPECT_NE(svg.find("translate(0.00,300.00)"), std::string::npos);  // 4th panel, second row
 }
 
+TEST(SvgPlot, ASeriesHasItsOwnDashAndALegendOnlyMarker) {
+  PlotSpec p;
+  p.legend_below = true;
+  PlotSeries s{"mine", {1, 2, 3}, {1, 4, 9}, "#123456", 1.2, false};
+  s.dash_array = "2,5";
+  s.legend_marker = "circle";
+  p.series = {s};
+  const std::string svg = render_svg(p);
+  EXPECT_EQ(count(svg, "stroke-dasharray=\"2,5\""), 2);  // the line and its legend entry
+  EXPECT_EQ(count(svg, "<circle"), 1);                      // in the legend only, not at the points
+  s.dash_array.clear();
+  s.dashed = true;
+  p.series = {s};
+  EXPECT_EQ(count(render_svg(p), "stroke-dasharray=\"6,4\""), 2);
+}
+
 TEST(SvgPlot, WritesTheGaitFigures) {
   if (!fs::exists(default_walk_csv_path())) GTEST_SKIP() << "no reference CSV at " << default_walk_csv_path();
   const fs::path dir = fs::temp_directory_path() / ("walker_gait_figures_" + std::to_string(::getpid()));

@@ -8,11 +8,15 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <regex>
+#include <sstream>
 #include <set>
 #include <string>
 
 #include "core/config_reader.hpp"
 #include "experiments/spec/experiment_spec.hpp"
+#include "experiments/spec/sweep_axes.hpp"
+#include "sim/measure_registry.hpp"
 
 namespace walker {
 namespace {
@@ -288,6 +292,87 @@ TEST(Specs, LabelsAreUniqueAndFindingsReferToThem) {
   EXPECT_EQ(spec_error(R"({"id": "x", "rows": [{"label": "a"}],
       "findings": [{"id": "f", "claim": "c", "all": [{"walks_on": ["a"]}, {"falls": [{"table": "y", "all": true}]}]}]})"),
             "(accepted)");
+}
+
+TEST(Specs, GeneratedValuesAreTheNumbersTheyPrintAs) {
+  // exp/log gave 9.999999999999991e-05 for the third of 1e-5..1e-2 (a label "B=9.999999999999991e-05").
+  const std::vector<double> v = range_values(1e-5, 1e-2, 7, true);
+  EXPECT_EQ(v[2], 1e-4);
+  EXPECT_EQ(v[4], 1e-3);
+  EXPECT_EQ(v.front(), 1e-5);
+  EXPECT_EQ(v.back(), 1e-2);
+  EXPECT_EQ(range_values(0, 1, 11, false)[3], 0.3);  // 0.30000000000000004 before
+  const ExperimentSpec s = spec_from_text(R"({"id": "x", "base": {"reflexes": {"ankle": true}, "variants": {"ankle_variant": "eq15"}},
+    "sweep": {"B": {"from": 1e-5, "to": 1e-2, "steps": 7, "log": true}}})");
+  EXPECT_EQ(s.rows[2].label, "B=1e-04");
+  // The ends are the values as written, whatever they are.
+  EXPECT_EQ(range_values(0.1234567890123456, 2, 3, false).front(), 0.1234567890123456);
+}
+
+TEST(Specs, LogRangesSnapToOneTwoFive) {
+  EXPECT_EQ(snapped_125_values(1e-3, 2), (std::vector<double>{0.001, 0.002, 0.005, 0.01, 0.02, 0.05, 0.1, 0.2, 0.5, 1, 2}));
+  EXPECT_EQ(snapped_125_values(30, 3), (std::vector<double>{20, 10, 5}));  // from's end first
+  EXPECT_THROW(snapped_125_values(0.6, 0.9), std::invalid_argument);
+  const ExperimentSpec s = spec_from_text(R"({"id": "x", "base": {"reflexes": {"torso": true}},
+    "sweep": {"B_torso": {"from": 10, "to": 100, "log": true, "snap": "1-2-5"}}})");
+  ASSERT_EQ(s.rows.size(), 4u);
+  EXPECT_EQ(s.rows[1].label, "B_torso=20");
+  EXPECT_NE(spec_error(R"({"id": "x", "sweep": {"speed": {"from": 1, "to": 2, "snap": "1-2-5", "log": true, "steps": 3}}})")
+                .find("sweep.speed.steps"),
+            std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "x", "sweep": {"speed": {"from": 1, "to": 2, "snap": "1-2-5"}}})").find("sweep.speed.snap"),
+            std::string::npos);
+}
+
+TEST(Specs, MeasuresAreTheRegistrysAndBelongToTheirKind) {
+  EXPECT_EQ(spec_measures(), measure_names());
+  for (const char* m : {"energy_J", "cost_of_transport", "walk_time_s"})
+    EXPECT_EQ(spec_from_text(std::string(R"({"id": "x", "rows": [{}], "measure": ")") + m + R"("})").measure, m);
+  EXPECT_NE(spec_error(R"({"id": "x", "rows": [{}], "measure": "sum_force_N"})").find("measure: sum_force_N is computed only in specs of kind stand"),
+            std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "x", "kind": "stand", "rows": [{}], "measure": "energy_J"})").find("kind trials"),
+            std::string::npos);
+}
+
+TEST(Specs, TheFigureKeyIsCheckedAgainstTheRows) {
+  const std::string sweep = R"("base": {"reflexes": {"ankle": true}, "variants": {"ankle_variant": "eq15"}},
+    "sweep": {"product": [{"speed": [1.1, 1.2]}, {"ankle_c": ["foot", "body"]}, {"B": [1e-4, 1e-3, 1e-2]}]})";
+  const ExperimentSpec s = spec_from_text(R"({"id": "x", )" + sweep + R"(, "figure": {"x": "B", "series": "speed", "log_x": true}})");
+  EXPECT_EQ(s.figure.at("x"), "B");
+  EXPECT_NE(spec_error(R"({"id": "x", )" + sweep + R"(, "figure": {"x": "amplitude"}})").find("figure.x: 'amplitude' is not a number setting the rows vary"),
+            std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "x", )" + sweep + R"(, "figure": {"x": "ankle_c"}})").find("figure.x"), std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "x", )" + sweep + R"(, "figure": {"x": "B", "series": ["B"]}})").find("figure.series"),
+            std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "x", )" + sweep + R"(, "figure": {"y": "B"}})").find("figure.y"), std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "x", "sweep": {"slope_deg": [0, 2, 4]}, "figure": {"x": "slope_deg", "log_x": true}})")
+                .find("figure.log_x"),
+            std::string::npos);
+}
+
+TEST(Specs, TheReadmeListsEveryTablesReflexes) {
+  // experiments/README.md, "The thesis tables' reflexes": one line per thesis table, as the specs say.
+  std::ifstream in(kSource + "/experiments/README.md");
+  const std::string text((std::istreambuf_iterator<char>(in)), {});
+  const std::size_t at = text.find("### The thesis tables' reflexes");
+  ASSERT_NE(at, std::string::npos);
+  std::map<std::string, std::string> listed;
+  const std::size_t end = text.find("\n#", at + 1);  // the section ends at the next heading
+  std::istringstream lines(text.substr(at, end == std::string::npos ? std::string::npos : end - at));
+  std::string line;
+  const std::regex row(R"(^\| `([^`]+)` \| (.+) \|$)");
+  std::smatch m;
+  while (std::getline(lines, line))
+    if (std::regex_match(line, m, row)) listed[m[1].str()] = m[2].str();
+  std::size_t tables = 0;
+  for (const auto& t : thesis_tables()) {
+    const std::string id = t.at("id").get<std::string>();
+    ++tables;
+    ASSERT_TRUE(listed.count(id)) << id << " is not in the README's list";
+    EXPECT_EQ(listed[id], spec_reflexes(read_experiment_spec(spec_path(id)))) << id;
+  }
+  EXPECT_EQ(listed.size(), tables);
+  EXPECT_EQ(listed["slope"], "ankle eq17, knee eq20, sagittal, torso");
 }
 
 }  // namespace
