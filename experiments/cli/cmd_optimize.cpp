@@ -10,7 +10,7 @@
 #include "experiments/cli/setup_options.hpp"
 #include "experiments/studies/gain_objective.hpp"
 #include "experiments/studies/optimize_request.hpp"
-#include "experiments/studies/progress.hpp"
+#include "experiments/studies/optimize_result.hpp"
 #include "core/gait_file.hpp"
 #include "experiments/viewer/viewer_page.hpp"
 #include "search/parallel_evaluate.hpp"
@@ -83,6 +83,9 @@ int cmd_optimize(const Args& argv) {
               score_formula(score_doc) +
               "\n  goal tight_turn: " + score_formula(ScoreSettings{ScoreGoal::tight_turn, {}}) +
               "\nthen the mean (or min) over the conditions.\n"
+              "Writes --out: the search, its history and the winner's ready setup, best_setup (its first\n"
+              "condition; walker run --config OUT#/best_setup runs it again) and best_setups (one per\n"
+              "condition). Progress counts the trials of every stage: search, finalists, re-evaluation.\n"
               "Config keys: the setup sections (as walker run), conditions {speed,\n"
               "slope_deg, gravity_mps2, amplitude, start_phase_rad: [..]}, space, budget, seed, threads,\n"
               "aggregate, goal, search_duration_s, final_duration_s, finalists, check_phases_rad,\n"
@@ -137,29 +140,12 @@ int cmd_optimize(const Args& argv) {
 
   TrialContext ctx;
   ctx.gait = load_gait(args.text("gait"));
-  const int threads = resolve_thread_count(spec.optimizer.threads);
-
-  std::unique_ptr<Progress> progress;
-  if (!args.flag("quiet")) {
-    progress = std::make_unique<Progress>("optimize", spec.optimizer.budget);
-    spec.optimizer.on_evaluation = [&](const HistoryEntry&) { progress->tick(); };
-  }
-  const GainSearchOutcome o = run_gain_search(spec, ctx);
-  if (progress) progress->finish();
-
-  const nlohmann::ordered_json settings = optimize_settings_json(s);
-  auto table = new_result_table(make_run_context(nlohmann::json::parse(settings.dump()), to_json(spec.base.physics()),
-                                                 spec.optimizer.seed, threads));
   std::string command = "walker optimize";
   for (const auto& a : argv) command += " " + a;
-  table["command"] = command;
-  const nlohmann::ordered_json body = to_json(o, spec, !args.flag("no_history"));  // named: items() must not outlive it
-  for (const auto& [k, v] : body.items()) table[k] = v;
-  // The winner as ready configs: walker run --config <out>#/best_setup (the first condition).
-  nlohmann::ordered_json setups = nlohmann::ordered_json::array();
-  for (const ConditionOutcome& c : o.per_condition) setups.push_back(c.resolved.to_json());
-  table["best_setup"] = setups.at(0);
-  table["best_setups"] = setups;
+  const OptimizeRun run = run_optimize(spec, ctx, !args.flag("quiet"));
+  const GainSearchOutcome& o = run.outcome;
+  const int threads = run.threads;
+  auto table = optimize_result_table(s, spec, run, command, !args.flag("no_history"));
   if (!replay.empty() && !o.per_condition.empty()) {
     const ConditionOutcome& c = o.per_condition.front();
     const TrialResult r = write_trial_replay(replay, command + ": the winner, first condition", c.resolved, ctx.gait, 50.0,
@@ -176,7 +162,8 @@ int cmd_optimize(const Args& argv) {
   for (const ConditionOutcome& c : o.per_condition) std::cout << " " << c.final_trial.walk_time_s;
   std::cout << " s; re-evaluation: " << o.phase_walks << "/" << o.phase_trial_count << " walk on; "
             << o.optimization.evaluations << " evaluations (" << o.trials_run << " trials) in " << o.wall_time_s
-            << " s on " << threads << " threads; wrote " << args.text("out") << (replay.empty() ? "" : " and " + replay) << "\n";
+            << " s on " << threads << " threads; wrote " << args.text("out") << (replay.empty() ? "" : " and " + replay)
+            << "\nthe winner, ready to run: " << best_setup_command(args.text("out")) << "\n";
   return 0;
 }
 

@@ -288,6 +288,27 @@ void validate_spec(const GainSearchSpec& spec) {
     }
 }
 
+ParamRow condition_without_phase(const ParamRow& c) {
+  ParamRow r;
+  for (const auto& nv : c.values)
+    if (nv.first != "start_phase_rad") r.values.push_back(nv);
+  return r;
+}
+
+// The conditions that differ in more than their start phase: each is re-evaluated once.
+std::size_t condition_groups(const std::vector<ParamRow>& conditions) {
+  std::vector<ParamRow> seen;
+  for (const ParamRow& c : conditions) {
+    const ParamRow g = condition_without_phase(c);
+    if (std::find(seen.begin(), seen.end(), g) == seen.end()) seen.push_back(g);
+  }
+  return seen.size();
+}
+
+void report_trials(const GainSearchSpec& spec, std::size_t n) {
+  if (spec.on_trials && n > 0) spec.on_trials(n);
+}
+
 // Steps 2 and 3 of a gain search: out.finalists (params, history index, search score) are
 // run at the final duration; the winner is re-evaluated at the check phases.
 void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context, bool check_only_if_walks,
@@ -298,7 +319,10 @@ void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context,
   std::vector<TrialSetup> setups;
   for (const Finalist& f : out.finalists)
     for (const ParamRow& c : spec.conditions) setups.push_back(setup_with(setup_with(final_base, f.params), c));
-  const std::vector<TrialResult> finals = run_trials(setups, context, spec.optimizer.threads);
+  const std::vector<TrialResult> finals = run_trials(setups, context, spec.optimizer.threads, spec.on_trials);
+  // Fewer distinct points than finalists asked for: their planned trials are done too.
+  const std::size_t planned_finals = std::max<std::size_t>(spec.finalists, 1) * K;
+  report_trials(spec, planned_finals > setups.size() ? planned_finals - setups.size() : 0);
   out.trials_run += finals.size();
   for (std::size_t fi = 0; fi < out.finalists.size(); ++fi) {
     Finalist& f = out.finalists[fi];
@@ -324,12 +348,7 @@ void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context,
 
   // --- 3. Re-evaluation of the winner at other start phases (not used to choose it), once
   // per group of conditions that differ in more than their start phase.
-  auto without_phase = [](const ParamRow& c) {
-    ParamRow r;
-    for (const auto& nv : c.values)
-      if (nv.first != "start_phase_rad") r.values.push_back(nv);
-    return r;
-  };
+  const auto without_phase = condition_without_phase;
   std::vector<std::size_t> group_first;  // the first condition of each group
   std::vector<bool> checked_here(K, false);
   for (std::size_t k = 0; k < K; ++k) {
@@ -346,7 +365,8 @@ void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context,
         s.set("start_phase_rad", ph);
         checks.push_back(s);
       }
-  const std::vector<TrialResult> checked = run_trials(checks, context, spec.optimizer.threads);
+  const std::vector<TrialResult> checked = run_trials(checks, context, spec.optimizer.threads, spec.on_trials);
+  report_trials(spec, check ? 0 : group_first.size() * P);
   out.trials_run += checked.size();
   out.final_walks = true;
   std::size_t next = 0;  // into `checked`
@@ -380,6 +400,14 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   // --- 1. The search, at the (cheaper) search duration.
   TrialSetup search_base = spec.base;
   search_base.set("duration_s", spec.search_duration_s);
+  OptimizerOptions optimizer = spec.optimizer;
+  if (spec.on_trials) {
+    const std::size_t K = spec.conditions.size();
+    optimizer.on_evaluation = [&spec, K, user = spec.optimizer.on_evaluation](const HistoryEntry& h) {
+      if (user) user(h);
+      spec.on_trials(K);
+    };
+  }
   if (spec.early_stop) {
     MultiConditionOptions m;
     m.aggregate = spec.aggregate;
@@ -389,13 +417,16 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     m.min_condition_score = 0.0;
     const BoundedEvaluateFn objective = make_bounded_multi_condition_objective(
         make_trial_objective(search_base, spec.score, context), spec.conditions, m);
-    out.optimization = optimize(spec.space, objective, spec.optimizer);
+    out.optimization = optimize(spec.space, objective, optimizer);
   } else {
     const EvaluateFn objective =
         make_gain_objective(search_base, spec.conditions, spec.score, spec.aggregate, context, spec.optimizer.threads);
-    out.optimization = optimize(spec.space, objective, spec.optimizer);
+    out.optimization = optimize(spec.space, objective, optimizer);
   }
   const OptimizationResult& opt = out.optimization;
+  // A search that ends before its budget: the evaluations it did not need are done too.
+  const std::size_t budget = spec.optimizer.budget;
+  if (opt.history.size() < budget) report_trials(spec, (budget - opt.history.size()) * spec.conditions.size());
   // Trials that ran: a stopped evaluation skipped the conditions it marks "not run".
   for (const HistoryEntry& h : opt.history) {
     std::size_t ran = spec.conditions.size();
@@ -427,6 +458,12 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   finish_gain_search(spec, context, false, out);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+std::size_t planned_trials(const GainSearchSpec& spec) {
+  const std::size_t K = spec.conditions.size();
+  return spec.optimizer.budget * K + std::max<std::size_t>(spec.finalists, 1) * K +
+         condition_groups(spec.conditions) * spec.check_phases_rad.size();
 }
 
 GainSearchOutcome evaluate_candidates(const GainSearchSpec& spec, const std::vector<ParamRow>& candidates,
@@ -535,8 +572,10 @@ nlohmann::ordered_json to_json(const GainSearchOutcome& o, const GainSearchSpec&
   j["finalists"] = std::move(fins);
 
   nlohmann::ordered_json best;
+  // No "setup" here: base + params alone lacks the conditions (speed 1.0 where the search ran at
+  // 1.2); the winner's setup per condition is per_condition[i].setup (walker optimize also writes
+  // the first as #/best_setup).
   best["params"] = o.best.to_json();
-  best["setup"] = o.best_setup.to_json();
   put_number(best, "search_score", o.best_search_score);
   put_number(best, "final_score", o.best_final_score);
   best["final_walks"] = o.final_walks;

@@ -142,7 +142,15 @@ struct GainSearchSpec {
   // max_gain_score, could not lift the mean (min) to the incumbent (search/optimizer.hpp,
   // make_bounded_multi_condition_objective); they are kept as "stopped" with a lower bound.
   bool early_stop = false;
+  // Progress: called with the number of trials just finished, in every stage (the search's, the
+  // finalists', the re-evaluation's), from any thread; planned_trials() is their total.
+  std::function<void(std::size_t trials)> on_trials;
 };
+
+// The trials a gain search runs at most: budget x conditions, finalists x conditions, check phases
+// x condition groups. Fewer run when an evaluation stops early or fewer points are distinct;
+// run_gain_search reports those as finished too, so that the count ends at this total.
+std::size_t planned_trials(const GainSearchSpec& spec);
 
 struct ConditionOutcome {
   ParamRow condition;

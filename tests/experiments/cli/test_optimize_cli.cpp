@@ -200,3 +200,34 @@ TEST(ScalingLawsCli, FastStrategyClimbsPerSeed) {
   const Outcome bad = run_walker("scaling-laws --quick --quiet --strategy none --out " + d.string());
   EXPECT_EQ(bad.code, 2);
 }
+
+TEST(OptimizeCli, TheWinnersSetupRunsTheWinnerAndTheOutputSaysWhere) {
+  // A search at speed 1.2: #/best_setup is the winner's final trial at 1.2, and no "setup" in
+  // #/best holds the base alone (speed 1.0), which walked at the wrong speed.
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_winner");
+  const std::string out = (d / "o.json").string();
+  const Outcome o = run_walker(kTiny + " --out " + out);
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("walker run --config " + out + "#/best_setup"), std::string::npos) << o.output;
+  const nlohmann::json j = read(out);
+  EXPECT_FALSE(j.at("best").contains("setup"));
+  EXPECT_EQ(j.at("best_setup").at("condition").at("speed").get<double>(), 1.2);
+  EXPECT_EQ(j.at("best_setup"), j.at("best").at("per_condition")[0].at("setup"));
+  const Outcome again = run_walker("run --json --config " + out + "#/best_setup");
+  ASSERT_EQ(again.code, 0) << again.output;
+  const nlohmann::json r = nlohmann::json::parse(again.output.substr(again.output.find('{')));
+  EXPECT_EQ(r.at("result").at("walk_time_s"), j.at("best").at("per_condition")[0].at("trial").at("walk_time_s"));
+  EXPECT_NE(run_walker("optimize --help").output.find("best_setup"), std::string::npos);
+}
+
+TEST(OptimizeCli, ProgressCountsEveryStage) {
+  // 8 evaluations x 1 condition + 2 finalists x 1 + 2 check phases x 1 = 12 trials; before, the
+  // count was the budget alone and said 100 % before the finalists and the re-evaluation ran.
+  const fs::path d = walker::testing::fresh_dir("optimize_cli_progress");
+  std::string tiny = kTiny;
+  tiny.replace(tiny.find("--quiet "), 8, "");
+  const Outcome o = run_walker(tiny + " --out " + (d / "o.json").string());
+  ASSERT_EQ(o.code, 0) << o.output;
+  EXPECT_NE(o.output.find("optimize trials: 12/12 (100%) finished"), std::string::npos) << o.output;
+  EXPECT_EQ(o.output.find("/8 ("), std::string::npos) << o.output;
+}
