@@ -96,10 +96,48 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<OptionS
   }
 }
 
+namespace {
+
+// Edits (insert, delete, replace) between two names.
+std::size_t option_edit_distance(const std::string& a, const std::string& b) {
+  std::vector<std::size_t> row(b.size() + 1);
+  for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    std::size_t diagonal = row[0];
+    row[0] = i;
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t up = row[j];
+      row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      diagonal = up;
+    }
+  }
+  return row[b.size()];
+}
+
+// The options an unknown name was probably meant to be: those it begins (--slope for
+// --slope_deg), else those within two edits (--B_ankel); at most three.
+std::vector<std::string> option_suggestions(const std::string& name, const std::vector<OptionSpec>& specs) {
+  std::vector<std::string> out;
+  if (name.size() >= 2)
+    for (const auto& s : specs)
+      if (s.name.compare(0, name.size(), name) == 0) out.push_back(s.name);
+  if (out.empty())
+    for (const auto& s : specs)
+      if (option_edit_distance(name, s.name) <= 2) out.push_back(s.name);
+  if (out.size() > 3) out.resize(3);
+  return out;
+}
+
+}  // namespace
+
 const OptionSpec& CliArgs::spec(const std::string& name) const {
   for (const auto& s : specs_)
     if (s.name == name) return s;
-  throw UsageError("unknown option --" + name + " (see --help)");
+  const std::vector<std::string> near = option_suggestions(name, specs_);
+  std::string hint;
+  for (std::size_t i = 0; i < near.size(); ++i)
+    hint += (i == 0 ? "; did you mean --" : i + 1 == near.size() ? " or --" : ", --") + near[i];
+  throw UsageError("unknown option --" + name + (near.empty() ? std::string(" (see --help)") : hint + "? (see --help)"));
 }
 
 bool CliArgs::flag(const std::string& name) const {

@@ -7,6 +7,7 @@
 #include "experiments/cli/commands.hpp"
 #include "experiments/cli/common_options.hpp"
 #include "experiments/cli/setup_options.hpp"
+#include "experiments/report/table_trials.hpp"
 #include "experiments/viewer/viewer_page.hpp"
 #include "core/gait_file.hpp"
 #include "search/result_table.hpp"
@@ -17,6 +18,8 @@ namespace walker {
 int cmd_run(const Args& argv) {
   std::vector<OptionSpec> specs = {
       OptionSpec::text("config", "", "a setup file, FILE or FILE#/json/pointer (options given here override it)"),
+      OptionSpec::whole({"repeat", "1", 0, 0, 4096,
+                         "with --config TABLE.json#/rows/N/setup: the row's trial K as the table ran it (its start phase)"}),
       OptionSpec::text("gait", default_gait_path(), "learned gait file"),
       OptionSpec::text("record", "", "write the time series: FILE.json the recording (experiments/RECORDING.md), else CSV"),
       OptionSpec::number({"record_hz", "Hz", 50, 0.1, 1000, "recording rate (rounded to whole control steps)"}),
@@ -28,11 +31,18 @@ int cmd_run(const Args& argv) {
   if (print_help_if_asked(args, "walker run [options]",
                           "Run one trial: the CPG (learned walk) plus the reflexes switched on, under one\n"
                           "condition, until a fall or duration_s. Gains are in thesis units. Every\n"
-                          "option below is a setting of the one setup schema (sim/trial_setup.hpp).",
+                          "option below is a setting of the one setup schema (sim/trial_setup.hpp).\n"
+                          "A table row's trials: --config TABLE.json#/rows/N/setup runs its first start\n"
+                          "phase, --repeat K adds the row's trial K as the table ran it.",
                           specs))
     return 0;
   TrialSetup setup;
-  if (!args.text("config").empty()) setup = read_setup_file(args.text("config"));
+  if (args.has("repeat")) {
+    if (args.text("config").empty()) throw UsageError("--repeat needs the table row: --config TABLE.json#/rows/N/setup");
+    setup = read_table_trial(args.text("config"), static_cast<std::size_t>(args.integer("repeat")));
+  } else if (!args.text("config").empty()) {
+    setup = read_setup_file(args.text("config"));
+  }
   apply_setup_options(args, setup);
   require_effective(setup);
   try {

@@ -9,6 +9,7 @@ const std::vector<Command>& commands() {
       {"fidelity", "which readings and physics reproduce the thesis: the fidelity study", cmd_fidelity},
       {"run", "one closed-loop trial (CPG + reflexes) under one condition", cmd_run},
       {"view", "a trial recording as one self-contained HTML replay page", cmd_view},
+      {"export", "a result table as CSV, one line per trial with its settings (for spreadsheets, R)", cmd_export},
       {"learn", "learn the CPG from the walk file and write the gait file", cmd_learn},
       {"stand", "stand still and report mass and the eight sole sensors", cmd_stand},
       {"replay", "replay the real walk open loop on the model", cmd_replay},

@@ -23,6 +23,7 @@ int cmd_physics_study(const Args& args);
 int cmd_learn(const Args& args);
 int cmd_run(const Args& args);
 int cmd_view(const Args& args);
+int cmd_export(const Args& args);
 int cmd_reproduce(const Args& args);
 int cmd_sweep(const Args& args);
 int cmd_fidelity(const Args& args);

@@ -261,6 +261,51 @@ std::vector<BadInput> cases() {
       {"NeighbourTableWrongTypes", std::string(kStandRun), "{d}/out/turning.json",
        text_file("out/turning.json", R"({"context": {}, "id": "turning", "section": "4.2", "agreement": {"walks_on_agreement_share": "all"},
                  "assumptions": [], "rows": [{"row": 0, "label": "x", "values": {}, "compare": {"thesis": 1, "ours": 2}}]})")},
+      // --- an option misspelt, a table row's trial, the CSV export
+      {"UnknownOptionSuggestsTheOneMeant", run + " --slope 5", "did you mean --slope_deg?"},
+      {"RepeatWithoutConfig", run + " --repeat 1", "--repeat"},
+      {"RepeatOfNoTableRow", run + " --config {d}/c.json --repeat 1", "#/rows/N/setup", text_file("c.json", "{}")},
+      {"RepeatOutOfRange", run + " --config {d}/t.json#/rows/0/setup --repeat 5", "rows[0].repeats",
+       text_file("t.json", R"({"id": "t", "rows": [{"setup": {}, "repeats": [{"start_phase_rad": 0, "status": "fell"}]}]})")},
+      {"RepeatOfARowPastTheEnd", run + " --config {d}/t.json#/rows/4/setup --repeat 0", "{d}/t.json",
+       text_file("t.json", R"({"id": "t", "rows": [{"setup": {}, "repeats": [{"start_phase_rad": 0, "status": "fell"}]}]})")},
+      {"ExportWithoutTable", "export --csv", "the table"},
+      {"ExportWithoutFormat", "export {src}/results/turning.json", "--csv"},
+      {"ExportMissingTable", "export {d}/none.json --csv", "{d}/none.json"},
+      {"ExportNotJson", "export {d}/t.json --csv", "{d}/t.json", text_file("t.json", "[1, 2")},
+      {"ExportNotATable", "export {d}/t.json --csv", "not a result table", text_file("t.json", R"({"budget": 3})")},
+      {"ExportRowWithoutSetup", "export {d}/t.json --csv", "rows[0].setup",
+       text_file("t.json", R"({"id": "t", "rows": [{"label": "a", "repeats": []}]})")},
+      {"ExportUnknownSetting", "export {d}/t.json --csv", "rows[0].setup.gains.B_kneee",
+       text_file("t.json", R"({"id": "t", "rows": [{"setup": {"gains": {"B_kneee": 1}}, "repeats": [{"status": "fell"}]}]})")},
+      {"ExportOutMissingFolder", "export {src}/results/turning.json --csv --out {d}/missing/t.csv", "{d}/missing"},
+      // --- a spec's figure, snapped ranges, a measure of another kind of spec
+      {"SpecFigureUnknownKey", spec, "figure.bogus", spec_edited([](ordered_json& j) { j["figure"] = {{"bogus", 1}}; })},
+      {"SpecFigureXNotSwept", spec, "figure.x", spec_edited([](ordered_json& j) { j["figure"] = {{"x", "speed"}}; })},
+      {"SpecFigureXNotANumber", spec, "figure.x", spec_edited([](ordered_json& j) {
+         j["sweep"] = {{"ankle_c", {"foot", "body"}}};
+         j["base"]["reflexes"]["ankle"] = true;
+         j["figure"] = {{"x", "ankle_c"}};
+       })},
+      {"SpecFigureSeriesNotSwept", spec, "figure.series", spec_edited([](ordered_json& j) { j["figure"] = {{"series", "B_knee"}}; })},
+      {"SpecFigureLogXAtZero", spec, "figure.log_x", spec_edited([](ordered_json& j) {
+         j["rows"][0]["alpha_plus_beta_rad"] = 0;
+         j["figure"] = {{"x", "alpha_plus_beta_rad"}, {"log_x", true}};
+       })},
+      {"SpecSnapBesideSteps", spec, "steps", spec_edited([](ordered_json& j) {
+         j["sweep"] = {{"amplitude", {{"from", 0.5}, {"to", 1}, {"log", true}, {"snap", "1-2-5"}, {"steps", 3}}}};
+       })},
+      {"SpecSnapWithoutLog", spec, "snap", spec_edited([](ordered_json& j) {
+         j["sweep"] = {{"amplitude", {{"from", 0.5}, {"to", 1}, {"snap", "1-2-5"}}}};
+       })},
+      {"SpecSnapUnknown", spec, "snap", spec_edited([](ordered_json& j) {
+         j["sweep"] = {{"amplitude", {{"from", 0.5}, {"to", 1}, {"log", true}, {"snap", "1-3"}}}};
+       })},
+      {"SpecSnapNoRoundValue", spec, "amplitude", spec_edited([](ordered_json& j) {
+         j["sweep"] = {{"amplitude", {{"from", 0.6}, {"to", 0.9}, {"log", true}, {"snap", "1-2-5"}}}};
+       })},
+      {"SpecMeasureOfAStandSpec", spec, "measure", spec_edited([](ordered_json& j) { j["measure"] = "sum_force_N"; })},
+      {"SpecUnknownMeasure", spec, "measure", spec_edited([](ordered_json& j) { j["measure"] = "energy"; })},
   };
   return c;
 }

@@ -9,9 +9,12 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <set>
 #include <string>
 #include <vector>
 #include <sys/wait.h>
+
+#include <nlohmann/json.hpp>
 
 namespace {
 
@@ -66,7 +69,7 @@ TEST(Cli, EverySubcommandHasHelpWithUnits) {
       const std::string name = line.substr(2, line.find(' ', 2) - 2);
       EXPECT_NE(line.find(name + " ["), std::string::npos) << "no unit: " << line;
     }
-    const bool has_numbers = c != "view" && c != "learn" && c != "physics-study" && c != "merge";
+    const bool has_numbers = c != "view" && c != "learn" && c != "physics-study" && c != "merge" && c != "export";
     if (has_numbers) {
       EXPECT_GT(numbers, 0) << "no number option with a unit and a range";
     }
@@ -129,4 +132,59 @@ TEST(Cli, BenchQuickSmoke) {
   const Outcome o = run_walker("bench --quick");
   EXPECT_EQ(o.code, 0) << o.output;
   EXPECT_NE(o.output.find("bit-identical"), std::string::npos) << o.output;
+}
+
+TEST(Cli, RepeatRunsATableRowsTrialAsTheTableRanIt) {
+  // A row's repeats differ in their start phase only; --repeat K puts that together (it took
+  // #/rows/N/repeats/K/start_phase_rad by hand before).
+  const std::filesystem::path d = walker::testing::fresh_dir("cli_repeat");
+  std::ofstream(d / "spec.json") << R"({"id": "r", "base": {"condition": {"speed": 1.1, "duration_s": 6},
+      "reflexes": {"knee": true}}, "rows": [{"B_knee": 300}], "repeats": 3})";
+  ASSERT_EQ(run_walker("sweep " + (d / "spec.json").string() + " --no_figures --out " + d.string()).code, 0);
+  std::ifstream in(d / "r.json");
+  const nlohmann::json table = nlohmann::json::parse(in);
+  const auto& repeats = table.at("rows")[0].at("repeats");
+  ASSERT_EQ(repeats.size(), 3u);
+  const std::string row = (d / "r.json").string() + "#/rows/0/setup";
+  std::set<std::string> distinct;
+  for (int k = 0; k < 3; ++k) {
+    const Outcome o = run_walker("run --json --config " + row + " --repeat " + std::to_string(k));
+    ASSERT_EQ(o.code, 0) << o.output;
+    const nlohmann::json j = nlohmann::json::parse(o.output);
+    const nlohmann::json& rep = repeats[static_cast<std::size_t>(k)];
+    EXPECT_EQ(j.at("setup").at("condition").at("start_phase_rad"), rep.at("start_phase_rad"));
+    EXPECT_EQ(j.at("result").at("status"), rep.at("status"));
+    if (rep.at("walk_time_s").is_number()) {
+      EXPECT_EQ(j.at("result").at("walk_time_s"), rep.at("walk_time_s"));
+    }
+    EXPECT_EQ(j.at("result").at("distance_m"), rep.at("distance_m"));
+    distinct.insert(j.at("result").at("distance_m").dump());
+  }
+  EXPECT_EQ(distinct.size(), 3u) << "the three start phases ran the same trial";
+  Outcome o = run_walker("run --json --config " + row + " --repeat 3");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("rows[0].repeats"), std::string::npos) << o.output;
+  o = run_walker("run --repeat 1");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("--repeat"), std::string::npos) << o.output;
+}
+
+TEST(Cli, UnknownOptionNamesTheOneMeant) {
+  Outcome o = run_walker("run --slope 5");
+  EXPECT_EQ(o.code, 2);
+  EXPECT_NE(o.output.find("unknown option --slope; did you mean --slope_deg?"), std::string::npos) << o.output;
+  o = run_walker("run --B_ankel 0.2");
+  EXPECT_NE(o.output.find("did you mean --B_ankle"), std::string::npos) << o.output;
+  o = run_walker("run --zzzzzz 1");
+  EXPECT_NE(o.output.find("unknown option --zzzzzz (see --help)"), std::string::npos) << o.output;
+}
+
+TEST(Cli, TheSlopeTablesReflexesAreNamed) {
+  // Written only in REPORT.md's assumptions before; now in reproduce --help and --list.
+  const Outcome help = run_walker("reproduce --help");
+  EXPECT_NE(help.output.find("the slope table: ankle eq17, knee eq20, sagittal, torso"), std::string::npos) << help.output;
+  const Outcome list = run_walker("reproduce --list");
+  EXPECT_EQ(list.code, 0) << list.output;
+  EXPECT_NE(list.output.find("reflexes: ankle eq17, knee eq20, sagittal, torso"), std::string::npos) << list.output;
+  EXPECT_NE(list.output.find("baseline_no_feedback"), std::string::npos);
 }
