@@ -29,6 +29,22 @@ if(WALKER_MPI)
   find_package(MPI REQUIRED COMPONENTS CXX)
 endif()
 
+# Optional, on where pybind11 is installed: the Python module (import walker; experiments/python/).
+# Debian pybind11-dev python3-dev; its tests need python3-pytest python3-numpy python3-pandas.
+# pybind11 builds for the Python3 found first (Python3_EXECUTABLE), the one the tests run.
+find_package(Python3 COMPONENTS Interpreter Development.Module)
+if(Python3_Development.Module_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
+option(WALKER_PYTHON "build the Python module (import walker); needs pybind11" ${pybind11_FOUND})
+if(WALKER_PYTHON)
+  find_package(pybind11 CONFIG REQUIRED)
+  # The module is a shared object and links the static libraries below: they are compiled
+  # position-independent, without semantic interposition (so GCC still inlines within them).
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  add_compile_options($<$<CXX_COMPILER_ID:GNU>:-fno-semantic-interposition>)
+endif()
+
 # --- Build facts recorded in every result table's context block, refreshed at every build.
 add_custom_target(walker_build_info
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DIN=${CMAKE_SOURCE_DIR}/core/build_info.hpp.in
@@ -74,6 +90,7 @@ if(WALKER_MPI)
 endif()
 
 walker_sources(EXPERIMENTS_SOURCES experiments)
+list(FILTER EXPERIMENTS_SOURCES EXCLUDE REGEX ".*/experiments/python/.*")  # the Python module: its own target
 # The replay viewer's page, style and script, embedded into the binary.
 set(VIEWER_ASSETS ${CMAKE_SOURCE_DIR}/experiments/viewer/viewer.html ${CMAKE_SOURCE_DIR}/experiments/viewer/viewer.css
                   ${CMAKE_SOURCE_DIR}/experiments/viewer/viewer.js)
@@ -161,4 +178,32 @@ if(Python3_Interpreter_FOUND)
                        ENVIRONMENT "WALKER_DATA_DIR=${CMAKE_SOURCE_DIR}")
 else()
   add_test(NAME viewer_browser COMMAND sh -c "echo 'viewer_browser: python3 not found (apt-get install python3)'; exit 1")
+endif()
+
+# --- The Python module (import walker; experiments/python/): walker/_walker*.so and the package's
+# Python in <build>/python, importable with PYTHONPATH=<build>/python; its tests (tests/python/,
+# pytest) run by ctest.
+if(WALKER_PYTHON)
+  set(WALKER_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
+  # Its own target, outside the libraries' sources (their unity batches too).
+  pybind11_add_module(walker_python MODULE NO_EXTRAS experiments/python/walker_module.cpp)
+  set_target_properties(walker_python PROPERTIES OUTPUT_NAME _walker LIBRARY_OUTPUT_DIRECTORY ${WALKER_PYTHON_DIR}/walker)
+  target_link_libraries(walker_python PRIVATE walker_experiments)
+  target_link_options(walker_python PRIVATE -Wl,--exclude-libs,ALL)  # export the module's entry point only
+  add_custom_command(TARGET walker_python POST_BUILD
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${CMAKE_SOURCE_DIR}/experiments/python/walker/__init__.py
+            ${WALKER_PYTHON_DIR}/walker/__init__.py
+    COMMENT "The walker package beside its module")
+  # The build tree's package knows its checkout (the data of a module that is not installed).
+  file(WRITE ${WALKER_PYTHON_DIR}/walker/_build_tree.py
+       "# Written by CMake, in the build folder only: the checkout this module was built from.\nSOURCE_DIR = \"${CMAKE_SOURCE_DIR}\"\n")
+  # cmake --install: beside the other packages of Debian's python3 (its sys.path has
+  # <prefix>/lib/python3.X/dist-packages); the data under share/walker, found from there.
+  set(WALKER_PYTHON_INSTALL_DIR "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+      CACHE PATH "where cmake --install puts the walker package, relative to the prefix")
+  install(TARGETS walker_python LIBRARY DESTINATION ${WALKER_PYTHON_INSTALL_DIR}/walker)
+  install(FILES experiments/python/walker/__init__.py DESTINATION ${WALKER_PYTHON_INSTALL_DIR}/walker)
+  add_test(NAME python_walker COMMAND ${Python3_EXECUTABLE} ${CMAKE_SOURCE_DIR}/tests/python/run_tests.py)
+  set_tests_properties(python_walker PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600 LABELS smoke
+    ENVIRONMENT "PYTHONPATH=${WALKER_PYTHON_DIR};WALKER_BINARY=$<TARGET_FILE:walker>;WALKER_BUILD_DIR=${CMAKE_BINARY_DIR}")
 endif()

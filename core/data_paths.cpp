@@ -27,7 +27,14 @@ std::string executable_dir() {
   return fs::path(buf).parent_path().string();
 }
 
+std::string& fallback_data_root() {
+  static std::string root;
+  return root;
+}
+
 }  // namespace
+
+void set_fallback_data_root(const std::string& root) { fallback_data_root() = root; }
 
 std::string data_root() {
   if (const char* env = std::getenv("WALKER_DATA_DIR"); env && *env) {
@@ -36,6 +43,7 @@ std::string data_root() {
     return env;
   }
   if (has_data(".")) return ".";
+  if (!fallback_data_root().empty() && has_data(fallback_data_root())) return fallback_data_root();
   const std::string exe = executable_dir();
   if (!exe.empty()) {
     const fs::path installed = fs::path(exe) / ".." / "share" / "walker";

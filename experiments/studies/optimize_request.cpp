@@ -47,7 +47,11 @@ void set_condition_list(OptimizeSettings& s, const std::string& name, const std:
 }
 
 void read_optimize_config(const std::string& path, OptimizeSettings& s) {
-  ConfigReader cfg = ConfigReader::from_file(path);
+  read_optimize_config_doc(load_json_file(path), path, s);
+}
+
+void read_optimize_config_doc(const nlohmann::json& doc, const std::string& file, OptimizeSettings& s) {
+  ConfigReader cfg(doc, file);
   if (cfg.child("condition").has("duration_s"))
     cfg.child("condition").fail("duration_s", "set search_duration_s and final_duration_s instead");
   s.base = read_trial_setup(cfg, s.base);

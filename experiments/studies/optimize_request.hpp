@@ -42,6 +42,8 @@ void set_condition_list(OptimizeSettings& s, const std::string& name, const std:
 // "scale"}], and the search settings by their option names. Throws ConfigError naming the
 // file and key.
 void read_optimize_config(const std::string& path, OptimizeSettings& s);
+// The same from a parsed document; `file` names it in messages (the Python module's "config").
+void read_optimize_config_doc(const nlohmann::json& doc, const std::string& file, OptimizeSettings& s);
 
 // The search the settings describe. Throws UsageError naming the option for a space that does
 // not parse, a searched name that is also a condition list or that does nothing, an unknown

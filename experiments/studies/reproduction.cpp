@@ -161,12 +161,13 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   require_model_acts(chosen, r.run.model);
   const auto gait = load_gait(r.gait_path);
 
-  require_out_folder(r.out_dir, "--out");
+  const bool writes = !r.out_dir.empty();  // else the tables only, in the outcome
+  if (writes) require_out_folder(r.out_dir, "--out");
   // The tables of earlier runs that the report will use, read now so a broken one stops us first.
   TablesById earlier;
   for (const auto& id : order) {
     const std::string path = r.out_dir + "/" + id + ".json";
-    if (std::find(selected.begin(), selected.end(), id) == selected.end() && fs::exists(path)) {
+    if (writes && std::find(selected.begin(), selected.end(), id) == selected.end() && fs::exists(path)) {
       earlier[id] = read_table(path);
       check_earlier_table(path, earlier[id], all_specs, order);
     }
@@ -187,11 +188,12 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     beside.findings = check_findings(all_specs, beside.tables);
   }
   TableRunOptions run = r.run;
-  run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
-  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.checkpoint_path = writes ? r.out_dir + "/reproduce.checkpoint.jsonl" : "";
+  if (writes && run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   run.keep_checkpoints = r.keep_checkpoint;
-  check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
-  std::set<std::string> replay_ids = replay_table_ids(r.replays, all_specs, thesis_doc.at("tables"));
+  if (writes) check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
+  std::set<std::string> replay_ids =
+      writes ? replay_table_ids(r.replays, all_specs, thesis_doc.at("tables")) : std::set<std::string>{};
   if (!replay_ids.empty()) {
     try {
       load_three_js(r.three_js_path);  // before the trials, not after them
@@ -203,7 +205,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   }
 
   // Everything is checked: only now may the folder appear.
-  make_out_folder(r.out_dir, "--out");
+  if (writes) make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = chosen;
   out.run = run_tables(chosen, thesis_doc.at("tables"), gait, run);
@@ -212,6 +214,10 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   TablesById all = earlier;
   for (size_t i = 0; i < chosen.size(); ++i) {
     auto table = table_with_context(chosen[i], out.run.tables[i], run, out.run.identity);
+    if (!writes) {
+      out.tables.push_back(table);
+      continue;
+    }
     if (replay_ids.count(chosen[i].id)) {
       table["replays"] = write_table_replays(chosen[i], out.run.tables[i], gait, r.out_dir, r.three_js_path);
       for (const auto& e : table["replays"]) out.written.push_back(e["file"].get<std::string>());
@@ -219,7 +225,9 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     write_result_table(r.out_dir + "/" + chosen[i].id + ".json", table);
     out.written.push_back(chosen[i].id + ".json");
     all[chosen[i].id] = table;
+    out.tables.push_back(table);
   }
+  if (!writes) return out;
   out.findings = check_findings(all_specs, all);
   std::vector<std::string> figures;
   if (r.figures) {
@@ -249,7 +257,8 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
 }
 
 BatchOutcome run_sweep(const SweepRequest& r) {
-  const ExperimentSpec spec = read_experiment_spec(r.spec_path);
+  const ExperimentSpec spec =
+      r.spec_doc.is_null() ? read_experiment_spec(r.spec_path) : experiment_spec_from_json(r.spec_doc, r.spec_path);
   nlohmann::json thesis_tables = nlohmann::json::array();
   if (!spec.thesis_table.empty()) {
     const nlohmann::json doc = load_json_file(resolve_data_path(r.tables_path));
@@ -260,24 +269,27 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   }
   require_model_acts({spec}, r.run.model);
   const auto gait = load_gait(r.gait_path);
-  require_out_folder(r.out_dir, "--out");
+  const bool writes = !r.out_dir.empty();  // else the table only, in the outcome
+  if (writes) require_out_folder(r.out_dir, "--out");
   TableRunOptions run = r.run;
-  run.checkpoint_path = r.out_dir + "/" + spec.id + ".checkpoint.jsonl";
-  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.checkpoint_path = writes ? r.out_dir + "/" + spec.id + ".checkpoint.jsonl" : "";
+  if (writes && run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   run.keep_checkpoints = r.keep_checkpoint;
   run.progress_label = spec.id;
-  check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
+  if (writes) check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
 
-  make_out_folder(r.out_dir, "--out");
+  if (writes) make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = {spec};
   out.run = run_tables(out.specs, thesis_tables, gait, run);
   print_warnings(out.run);
   const auto table = table_with_context(spec, out.run.tables[0], run, out.run.identity);
+  out.tables.push_back(table);
+  TablesById by_id = {{spec.id, table}};
+  out.findings = check_findings(out.specs, by_id);
+  if (!writes) return out;
   write_result_table(r.out_dir + "/" + spec.id + ".json", table);
   out.written.push_back(spec.id + ".json");
-  TablesById tables = {{spec.id, table}};
-  out.findings = check_findings(out.specs, tables);
   std::string figure;
   if (r.figures) {
     figure = spec.id + ".svg";

@@ -20,7 +20,7 @@ namespace walker {
 struct BatchRequest {
   std::string gait_path = "core/data/hoap2_gait.json";
   std::string tables_path = "experiments/data/reference/thesis_tables.json";  // thesis tables (for the thesis column)
-  std::string out_dir = "results";
+  std::string out_dir = "results";  // "": write nothing (no checkpoint, tables only in the outcome)
   TableRunOptions run;        // quick, threads, repeats, resume, model; checkpoint path is set here
   bool force = false;         // start over although a checkpoint exists
   bool keep_checkpoint = false;
@@ -42,6 +42,7 @@ struct BatchOutcome {
   TableRunOutput run;
   std::vector<Finding> findings;
   std::vector<std::string> written;  // files, relative to out_dir
+  std::vector<nlohmann::ordered_json> tables;  // one per spec, with its context, as written
 };
 
 // The thesis table ids, in the thesis's order.
@@ -55,6 +56,7 @@ BatchOutcome reproduce(const ReproduceRequest& request);
 
 struct SweepRequest : BatchRequest {
   std::string spec_path;
+  nlohmann::json spec_doc;     // not null: the spec itself, spec_path naming it in messages
   bool update_report = false;  // also refresh <out>/REPORT.md (only for thesis specs)
 };
 

@@ -2,7 +2,8 @@
 """Fails when a source file includes against the direction of the layout.
 
 The libraries point one way, core <- sim <- search <- experiments, and inside experiments/ the
-rooms do too: spec and viewer (beside each other) <- report <- studies <- cli. A file may
+rooms do too: spec and viewer (beside each other) <- report <- studies <- cli, and python (the
+module) beside cli. A file may
 include its own folder and the folders below it, nothing else. Run with the repository root;
 --self-test checks that a back-edge in a made-up tree is found.
 """
@@ -19,6 +20,9 @@ ALLOWED = {
     "experiments/studies": ["core", "sim", "search", "experiments/spec", "experiments/viewer", "experiments/report"],
     "experiments/cli": ["core", "sim", "search", "experiments/spec", "experiments/viewer", "experiments/report",
                         "experiments/studies"],
+    # The Python module: beside the command, over the same rooms, never the command's own code.
+    "experiments/python": ["core", "sim", "search", "experiments/spec", "experiments/viewer", "experiments/report",
+                           "experiments/studies"],
 }
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.M)
 
@@ -70,9 +74,10 @@ def self_test():
         put("core/bad.cpp", '#include "sim/s.hpp"\n')
         put("experiments/report/r.cpp", '#include "experiments/cli/commands.hpp"\n')
         put("search/old.cpp", '#include "experiments/gone.hpp"\n')
+        put("experiments/python/m.cpp", '#include "experiments/studies/x.hpp"\n#include "experiments/cli/cli_args.hpp"\n')
         v = violations(root)
-        if len(v) != 3:
-            print("self-test: expected 3 violations, got", v)
+        if len(v) != 4:
+            print("self-test: expected 4 violations, got", v)
             return 1
     print("self-test: ok")
     return 0
