@@ -87,13 +87,13 @@ TrialLine setup_cells(const ojson& setup, const std::string& file, const std::st
   return out;
 }
 
-const ojson& member(const ojson& obj, const std::string& key, const std::string& file, const std::string& where) {
+const ojson& table_member(const ojson& obj, const std::string& key, const std::string& file, const std::string& where) {
   const auto it = obj.find(key);
   if (it == obj.end()) throw ConfigError(file, where.empty() ? key : where + "." + key, "missing (not a table of this workbench)");
   return *it;
 }
 
-std::string row_path(std::size_t i) { return "rows[" + std::to_string(i) + "]"; }
+std::string table_row_path(std::size_t i) { return "rows[" + std::to_string(i) + "]"; }
 
 bool is_measure_name(const std::string& key) { return find_measure(key) != nullptr; }
 
@@ -102,14 +102,14 @@ std::vector<std::pair<std::size_t, ojson>> trials_of_row(const ojson& row, const
                                                          const std::string& file, const std::string& at) {
   std::vector<std::pair<std::size_t, ojson>> out;
   if (kind == "stand") {
-    const ojson& result = member(row, "result", file, at);
+    const ojson& result = table_member(row, "result", file, at);
     if (!result.is_object()) throw ConfigError(file, at + ".result", "not an object");
     ojson t = result;
     if (row.contains("status")) t["status"] = row["status"];
     out.emplace_back(0, t);
     return out;
   }
-  const ojson& list = member(row, kind == "best_frequency" ? "sweep" : "repeats", file, at);
+  const ojson& list = table_member(row, kind == "best_frequency" ? "sweep" : "repeats", file, at);
   if (!list.is_array() || list.empty())
     throw ConfigError(file, at + (kind == "best_frequency" ? ".sweep" : ".repeats"), "missing or empty");
   for (std::size_t k = 0; k < list.size(); ++k) {
@@ -167,9 +167,9 @@ TrialTable table_trials(const ojson& table, const std::string& file) {
   const ojson& rows = table["rows"];
   for (std::size_t i = 0; i < rows.size(); ++i) {
     const ojson& row = rows[i];
-    const std::string at = row_path(i);
+    const std::string at = table_row_path(i);
     if (!row.is_object()) throw ConfigError(file, at, "not an object");
-    const TrialLine settings = setup_cells(member(row, "setup", file, at), file, at + ".setup");
+    const TrialLine settings = setup_cells(table_member(row, "setup", file, at), file, at + ".setup");
     const std::string label = row.value("label", "");
     double thesis = kTrialsNaN;
     if (row.contains("compare") && row["compare"].is_object()) {
@@ -272,7 +272,7 @@ TrialSetup table_trial_setup(const ojson& table, std::size_t row, std::size_t tr
   const ojson& rows = table["rows"];
   if (row >= rows.size())
     throw ConfigError(file, "rows", "the table has " + std::to_string(rows.size()) + " rows, not row " + std::to_string(row));
-  const std::string at = row_path(row);
+  const std::string at = table_row_path(row);
   const ojson& r = rows[row];
   if (!r.is_object()) throw ConfigError(file, at, "not an object");
   const auto trials = trials_of_row(r, kind, file, at);
@@ -280,7 +280,7 @@ TrialSetup table_trial_setup(const ojson& table, std::size_t row, std::size_t tr
     throw ConfigError(file, at + (kind == "best_frequency" ? ".sweep" : ".repeats"),
                       "row " + std::to_string(row) + " has " + std::to_string(trials.size()) + " trials (0 to " +
                           std::to_string(trials.size() - 1) + "), not " + std::to_string(trial));
-  const ojson& setup = member(r, "setup", file, at);
+  const ojson& setup = table_member(r, "setup", file, at);
   if (!setup.is_object()) throw ConfigError(file, at + ".setup", "not an object");
   ConfigReader cfg(nlohmann::json::parse(setup.dump()), file + "#/rows/" + std::to_string(row) + "/setup");
   TrialSetup s = read_trial_setup(cfg);

@@ -112,11 +112,13 @@ TEST(TableTrials, ARowsTrialIsSetUpAsTheTableRanIt) {
   const TrialSetup s = table_trial_setup(t, 2, 1, "speed_1.2_knee.json");
   EXPECT_EQ(s.number("start_phase_rad"), t["rows"][2]["repeats"][1]["start_phase_rad"].get<double>());
   EXPECT_EQ(s.number("B_knee"), t["rows"][2]["setup"]["gains"]["B_knee"].get<double>());
-  EXPECT_EQ(s.to_json(), [&] {
-    ojson setup = t["rows"][2]["setup"];
-    setup["condition"]["start_phase_rad"] = t["rows"][2]["repeats"][1]["start_phase_rad"];
-    return setup;
-  }());
+  // Every setting the table wrote, as written (a setting newer than the table keeps its default).
+  const ojson read_back = s.to_json();
+  for (const auto& [section, values] : t["rows"][2]["setup"].items())
+    for (const auto& [name, v] : values.items())
+      if (name != "start_phase_rad") {
+        EXPECT_EQ(read_back[section][name], v) << section << "." << name;
+      }
   EXPECT_THROW(table_trial_setup(t, 2, 99, "x.json"), ConfigError);
   EXPECT_THROW(table_trial_setup(t, 999, 0, "x.json"), ConfigError);
 }
