@@ -27,6 +27,8 @@ std::vector<OptionSpec> batch_options(const BatchRequest& d) {
 void read_batch_options(const CliArgs& args, const Args& argv, const std::string& name, BatchRequest& r) {
   r.gait_path = args.text("gait");
   r.out_dir = args.text("out");
+  // An empty out_dir means "write nothing" to the studies (the Python module's default): not here.
+  if (r.out_dir.empty()) throw UsageError("--out: empty path");
   r.run.threads = args.integer("threads");
   r.run.repeats = args.integer("repeats");
   r.run.fragile_repeats = args.integer("fragile_repeats");

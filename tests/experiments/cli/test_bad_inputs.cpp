@@ -278,6 +278,8 @@ std::vector<BadInput> cases() {
        text_file("t.json", R"({"id": "t", "rows": [{"label": "a", "repeats": []}]})")},
       {"ExportUnknownSetting", "export {d}/t.json --csv", "rows[0].setup.gains.B_kneee",
        text_file("t.json", R"({"id": "t", "rows": [{"setup": {"gains": {"B_kneee": 1}}, "repeats": [{"status": "fell"}]}]})")},
+      {"SweepEmptyOut", "sweep {src}/experiments/data/examples/speed_with_scaled_gains.json --quick --out \"\"", "--out: empty path"},
+      {"ReproduceEmptyOut", "reproduce --quick --only turning --out \"\"", "--out: empty path"},
       {"ExportOutMissingFolder", "export {src}/results/turning.json --csv --out {d}/missing/t.csv", "{d}/missing"},
       // --- a spec's figure, snapped ranges, a measure of another kind of spec
       {"SpecFigureUnknownKey", spec, "figure.bogus", spec_edited([](ordered_json& j) { j["figure"] = {{"bogus", 1}}; })},
