@@ -19,7 +19,8 @@
 //     "findings": [...],                       experiments/spec/findings.hpp
 //     "frequency_grid": [0.4, ...],            best_frequency: speeds tried per row
 //     "quick_duration_s": 3,                   --quick: trial length
-//     "figure": {"x": "B", "series": ["ankle_c"], "log_x": true}   the figure's axes (all optional)
+//     "figure": {"x": "B", "series": ["ankle_c"], "log_x": true},  the figure's axes (all optional)
+//     "ensemble": 8                            walker sweep: also under 8 plausible robots
 //   }
 // Row values are numbers, booleans for switches, strings for choices; a row may also hold
 // "label", "thesis_value" (the thesis's own value where its table is not row by row), and for
@@ -66,6 +67,7 @@ struct ExperimentSpec {
   // values make the series, a log x axis; the figure's own defaults for what it leaves out
   // (experiments/report/sweep_report.hpp). Checked against the rows here, copied into the table.
   nlohmann::json figure;
+  int ensemble = 0;                    // walker sweep: members of the ensemble (0 = none; --ensemble wins)
   std::string path;                    // the file
   nlohmann::json source;               // the file as read, for hashing and the result table
 };

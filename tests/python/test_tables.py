@@ -119,6 +119,12 @@ def test_bad_spec_raises_the_commands_message(tmp_path):
         walker.sweep(EXAMPLE, model={"condition": {"speed": 1.0}})
 
 
+def test_an_ensemble_needs_a_folder_for_its_checkpoints():
+    spec = {"id": "e", "rows": [{}], "ensemble": 2}
+    with pytest.raises(walker.WalkerError, match="ensemble: .*output folder"):
+        walker.sweep(spec, quick=True)
+
+
 def test_sweep_into_a_folder_writes_what_the_command_writes(tmp_path):
     walker.sweep(EXAMPLE, quick=True, out=tmp_path / "o")
     assert sorted(os.listdir(tmp_path / "o")) == ["speed_with_scaled_gains.json", "speed_with_scaled_gains.md",
