@@ -19,6 +19,7 @@
 #include "search/trial_json.hpp"
 #include "sim/condition.hpp"
 #include "sim/hoap2_model.hpp"
+#include "sim/measure_registry.hpp"
 #include "core/math_constants.hpp"
 #include "core/json_text.hpp"
 
@@ -210,47 +211,31 @@ std::vector<ParamRow> condition_product(const std::vector<std::pair<std::string,
   return rows;
 }
 
-namespace {
-
-// A TrialResult through the MPI layer and back, exactly: every double as JSON (shortest
-// round trip; NaN as null), the rest as they are. No recording (run_trials records none).
+// A TrialResult through the MPI layer and back, exactly: every measure the kernel fills
+// (sim/measure_registry.hpp) as JSON (shortest round trip; NaN as null), the rest as they are.
+// No recording (run_trials records none).
 nlohmann::json trial_to_wire(const TrialResult& r) {
-  auto num = [](double v) { return std::isnan(v) ? nlohmann::json() : nlohmann::json(v); };
-  return {{"status", static_cast<int>(r.status)}, {"fall_cause", r.fall_cause}, {"walk_time_s", num(r.walk_time_s)},
-          {"distance_m", num(r.distance_m)}, {"mean_speed_mps", num(r.mean_speed_mps)}, {"lateral_m", num(r.lateral_m)},
-          {"heading_change_rad", num(r.heading_change_rad)}, {"turn_radius_m", num(r.turn_radius_m)},
-          {"cop_variance_N2", num(r.cop_variance_N2)}, {"tilt_roll_rms_rad", num(r.tilt_roll_rms_rad)},
-          {"tilt_pitch_rms_rad", num(r.tilt_pitch_rms_rad)}, {"tilt_roll_max_rad", num(r.tilt_roll_max_rad)},
-          {"tilt_pitch_max_rad", num(r.tilt_pitch_max_rad)}, {"energy_J", num(r.energy_J)},
-          {"steps_taken", r.steps_taken}, {"physics_steps", r.physics_steps}};
+  nlohmann::json j = {{"status", static_cast<int>(r.status)}, {"fall_cause", r.fall_cause},
+                      {"steps_taken", r.steps_taken}, {"physics_steps", r.physics_steps}};
+  for (const Measure& m : measure_registry())
+    if (m.field) j[m.name] = std::isnan(r.*m.field) ? nlohmann::json() : nlohmann::json(r.*m.field);
+  return j;
 }
 
 TrialResult trial_from_wire(const nlohmann::json& j) {
-  auto num = [&](const char* k) { return j.at(k).is_null() ? std::nan("") : j.at(k).get<double>(); };
   TrialResult r;
   r.status = static_cast<TrialStatus>(j.at("status").get<int>());
   r.fall_cause = j.at("fall_cause").get<std::string>();
-  r.walk_time_s = num("walk_time_s");
-  r.distance_m = num("distance_m");
-  r.mean_speed_mps = num("mean_speed_mps");
-  r.lateral_m = num("lateral_m");
-  r.heading_change_rad = num("heading_change_rad");
-  r.turn_radius_m = num("turn_radius_m");
-  r.cop_variance_N2 = num("cop_variance_N2");
-  r.tilt_roll_rms_rad = num("tilt_roll_rms_rad");
-  r.tilt_pitch_rms_rad = num("tilt_pitch_rms_rad");
-  r.tilt_roll_max_rad = num("tilt_roll_max_rad");
-  r.tilt_pitch_max_rad = num("tilt_pitch_max_rad");
-  r.energy_J = num("energy_J");
+  for (const Measure& m : measure_registry())
+    if (m.field) r.*m.field = j.at(m.name).is_null() ? std::nan("") : j.at(m.name).get<double>();
   r.steps_taken = j.at("steps_taken").get<int>();
   r.physics_steps = j.at("physics_steps").get<long>();
   return r;
 }
 
-}  // namespace
 
 std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context,
-                                    int threads) {
+                                    int threads, const std::function<void(std::size_t)>& on_done) {
   if (distributed_active() && !inside_distributed_row() && !omp_in_parallel()) {
     // Under mpirun the finalists and re-evaluations spread over the ranks like any batch.
     std::vector<ParamRow> rows(setups.size());
@@ -266,6 +251,7 @@ std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const
       if (is_error(e)) throw std::runtime_error(e.status.substr(std::min<std::size_t>(7, e.status.size())));
       out.push_back(trial_from_wire(e.detail));
     }
+    if (on_done) on_done(out.size());
     return out;
   }
   std::vector<TrialResult> out(setups.size());
@@ -276,6 +262,7 @@ std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const
     try {
       const TrialSetup& s = setups[static_cast<std::size_t>(i)];
       out[static_cast<std::size_t>(i)] = run_trial(hoap2_model(), context.gait, s);
+      if (on_done) on_done(1);
     } catch (...) {
 #pragma omp critical(walker_run_trials)
       if (!failure) failure = std::current_exception();
@@ -301,6 +288,27 @@ void validate_spec(const GainSearchSpec& spec) {
     }
 }
 
+ParamRow condition_without_phase(const ParamRow& c) {
+  ParamRow r;
+  for (const auto& nv : c.values)
+    if (nv.first != "start_phase_rad") r.values.push_back(nv);
+  return r;
+}
+
+// The conditions that differ in more than their start phase: each is re-evaluated once.
+std::size_t condition_groups(const std::vector<ParamRow>& conditions) {
+  std::vector<ParamRow> seen;
+  for (const ParamRow& c : conditions) {
+    const ParamRow g = condition_without_phase(c);
+    if (std::find(seen.begin(), seen.end(), g) == seen.end()) seen.push_back(g);
+  }
+  return seen.size();
+}
+
+void report_trials(const GainSearchSpec& spec, std::size_t n) {
+  if (spec.on_trials && n > 0) spec.on_trials(n);
+}
+
 // Steps 2 and 3 of a gain search: out.finalists (params, history index, search score) are
 // run at the final duration; the winner is re-evaluated at the check phases.
 void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context, bool check_only_if_walks,
@@ -311,7 +319,10 @@ void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context,
   std::vector<TrialSetup> setups;
   for (const Finalist& f : out.finalists)
     for (const ParamRow& c : spec.conditions) setups.push_back(setup_with(setup_with(final_base, f.params), c));
-  const std::vector<TrialResult> finals = run_trials(setups, context, spec.optimizer.threads);
+  const std::vector<TrialResult> finals = run_trials(setups, context, spec.optimizer.threads, spec.on_trials);
+  // Fewer distinct points than finalists asked for: their planned trials are done too.
+  const std::size_t planned_finals = std::max<std::size_t>(spec.finalists, 1) * K;
+  report_trials(spec, planned_finals > setups.size() ? planned_finals - setups.size() : 0);
   out.trials_run += finals.size();
   for (std::size_t fi = 0; fi < out.finalists.size(); ++fi) {
     Finalist& f = out.finalists[fi];
@@ -337,12 +348,7 @@ void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context,
 
   // --- 3. Re-evaluation of the winner at other start phases (not used to choose it), once
   // per group of conditions that differ in more than their start phase.
-  auto without_phase = [](const ParamRow& c) {
-    ParamRow r;
-    for (const auto& nv : c.values)
-      if (nv.first != "start_phase_rad") r.values.push_back(nv);
-    return r;
-  };
+  const auto without_phase = condition_without_phase;
   std::vector<std::size_t> group_first;  // the first condition of each group
   std::vector<bool> checked_here(K, false);
   for (std::size_t k = 0; k < K; ++k) {
@@ -359,7 +365,8 @@ void finish_gain_search(const GainSearchSpec& spec, const TrialContext& context,
         s.set("start_phase_rad", ph);
         checks.push_back(s);
       }
-  const std::vector<TrialResult> checked = run_trials(checks, context, spec.optimizer.threads);
+  const std::vector<TrialResult> checked = run_trials(checks, context, spec.optimizer.threads, spec.on_trials);
+  report_trials(spec, check ? 0 : group_first.size() * P);
   out.trials_run += checked.size();
   out.final_walks = true;
   std::size_t next = 0;  // into `checked`
@@ -393,6 +400,14 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   // --- 1. The search, at the (cheaper) search duration.
   TrialSetup search_base = spec.base;
   search_base.set("duration_s", spec.search_duration_s);
+  OptimizerOptions optimizer = spec.optimizer;
+  if (spec.on_trials) {
+    const std::size_t K = spec.conditions.size();
+    optimizer.on_evaluation = [&spec, K, user = spec.optimizer.on_evaluation](const HistoryEntry& h) {
+      if (user) user(h);
+      spec.on_trials(K);
+    };
+  }
   if (spec.early_stop) {
     MultiConditionOptions m;
     m.aggregate = spec.aggregate;
@@ -402,13 +417,16 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
     m.min_condition_score = 0.0;
     const BoundedEvaluateFn objective = make_bounded_multi_condition_objective(
         make_trial_objective(search_base, spec.score, context), spec.conditions, m);
-    out.optimization = optimize(spec.space, objective, spec.optimizer);
+    out.optimization = optimize(spec.space, objective, optimizer);
   } else {
     const EvaluateFn objective =
         make_gain_objective(search_base, spec.conditions, spec.score, spec.aggregate, context, spec.optimizer.threads);
-    out.optimization = optimize(spec.space, objective, spec.optimizer);
+    out.optimization = optimize(spec.space, objective, optimizer);
   }
   const OptimizationResult& opt = out.optimization;
+  // A search that ends before its budget: the evaluations it did not need are done too.
+  const std::size_t budget = spec.optimizer.budget;
+  if (opt.history.size() < budget) report_trials(spec, (budget - opt.history.size()) * spec.conditions.size());
   // Trials that ran: a stopped evaluation skipped the conditions it marks "not run".
   for (const HistoryEntry& h : opt.history) {
     std::size_t ran = spec.conditions.size();
@@ -440,6 +458,12 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
   finish_gain_search(spec, context, false, out);
   out.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   return out;
+}
+
+std::size_t planned_trials(const GainSearchSpec& spec) {
+  const std::size_t K = spec.conditions.size();
+  return spec.optimizer.budget * K + std::max<std::size_t>(spec.finalists, 1) * K +
+         condition_groups(spec.conditions) * spec.check_phases_rad.size();
 }
 
 GainSearchOutcome evaluate_candidates(const GainSearchSpec& spec, const std::vector<ParamRow>& candidates,
@@ -548,8 +572,10 @@ nlohmann::ordered_json to_json(const GainSearchOutcome& o, const GainSearchSpec&
   j["finalists"] = std::move(fins);
 
   nlohmann::ordered_json best;
+  // No "setup" here: base + params alone lacks the conditions (speed 1.0 where the search ran at
+  // 1.2); the winner's setup per condition is per_condition[i].setup (walker optimize also writes
+  // the first as #/best_setup).
   best["params"] = o.best.to_json();
-  best["setup"] = o.best_setup.to_json();
   put_number(best, "search_score", o.best_search_score);
   put_number(best, "final_score", o.best_final_score);
   best["final_walks"] = o.final_walks;

@@ -25,6 +25,7 @@
 // rank walks of similar length: the distance is the tie-breaker among full walks.
 // Over K conditions the scores are aggregated by their mean (or min).
 #include <cstddef>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -141,7 +142,15 @@ struct GainSearchSpec {
   // max_gain_score, could not lift the mean (min) to the incumbent (search/optimizer.hpp,
   // make_bounded_multi_condition_objective); they are kept as "stopped" with a lower bound.
   bool early_stop = false;
+  // Progress: called with the number of trials just finished, in every stage (the search's, the
+  // finalists', the re-evaluation's), from any thread; planned_trials() is their total.
+  std::function<void(std::size_t trials)> on_trials;
 };
+
+// The trials a gain search runs at most: budget x conditions, finalists x conditions, check phases
+// x condition groups. Fewer run when an evaluation stops early or fewer points are distinct;
+// run_gain_search reports those as finished too, so that the count ends at this total.
+std::size_t planned_trials(const GainSearchSpec& spec);
 
 struct ConditionOutcome {
   ParamRow condition;
@@ -192,10 +201,19 @@ GainSearchOutcome run_gain_search(const GainSearchSpec& spec, const TrialContext
 GainSearchOutcome evaluate_candidates(const GainSearchSpec& spec, const std::vector<ParamRow>& candidates,
                                       const TrialContext& context, bool check_only_if_walks = false);
 
-// Runs the setups (in parallel, `threads`, 0 = all) and returns their results in order.
-std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context, int threads);
+// A TrialResult through the MPI layer and back, exactly (no recording): its status, fall
+// cause, counts and every measure the kernel fills (sim/measure_registry.hpp).
+nlohmann::json trial_to_wire(const TrialResult& r);
+TrialResult trial_from_wire(const nlohmann::json& j);
 
-// {space, conditions, base, objective, optimizer, finalists, best, reevaluation[, history]}.
+// Runs the setups (in parallel, `threads`, 0 = all) and returns their results in order;
+// on_done(n), if given, hears of finished trials (from any thread).
+std::vector<TrialResult> run_trials(const std::vector<TrialSetup>& setups, const TrialContext& context, int threads,
+                                    const std::function<void(std::size_t)>& on_done = {});
+
+// {space, conditions, base, objective, optimizer, finalists, best, reevaluation[, history]};
+// best holds the winner's params, scores and per_condition[i] {condition, setup (the setup its
+// final trial ran), score, trial}.
 // The history has one compact row per evaluation: index, phase, local_start, params, score,
 // status, walk_time_s (one per condition).
 nlohmann::ordered_json to_json(const GainSearchOutcome& outcome, const GainSearchSpec& spec, bool with_history);
