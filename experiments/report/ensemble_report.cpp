@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/number_format.hpp"
+#include "experiments/report/tuned_findings_report.hpp"
 #include "search/result_table.hpp"
 
 namespace walker {
@@ -17,12 +18,14 @@ std::string num(const ojson& v, int digits = 3) { return v.is_number() ? signifi
 }  // namespace
 
 std::string render_ensemble_section(const std::string& dir) {
-  const std::string path = dir + "/ensemble.json";
-  if (!std::filesystem::exists(path)) return "";
+  const std::string path = ensemble_document_path(dir);
+  if (path.empty()) return "";
   const ojson e = read_json_file(path);
   std::ostringstream o;
   const ojson& members = e["members"];
+  const bool own = path == dir + "/ensemble.json";
   o << "## The tables over an ensemble of plausible robots\n\n"
+    << (own ? "" : "From [" + path + "](" + path.substr(dir.size() + 1) + ") (its own REPORT.md beside it shows every row's probability). ")
     << "Every row also ran under " << members.size() << " robots drawn once by a fixed-seed Latin hypercube from the "
     << "stated ranges of the uncertain parameters ([experiments/data/studies/ensemble.json](../experiments/data/studies/ensemble.json), "
     << "seed " << e["design"].value("seed", 0) << "; " << e.value("trials", 0) << " trials"

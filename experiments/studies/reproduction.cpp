@@ -16,6 +16,7 @@
 #include "experiments/studies/fidelity_study.hpp"
 #include "experiments/report/ensemble_report.hpp"
 #include "experiments/report/fidelity_report.hpp"
+#include "experiments/report/tuned_findings_report.hpp"
 #include "experiments/report/records_report.hpp"
 #include "experiments/report/report.hpp"
 #include "experiments/report/sweep_report.hpp"
@@ -315,6 +316,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   write_text_atomic(r.out_dir + "/REPORT.md",
                     render_report(all, order, info, out.findings, figures,
                                   render_fidelity_section(r.out_dir) + "\n" + render_ensemble_section(r.out_dir) + "\n" +
+                                      render_tuned_findings_section(r.out_dir, out.findings) + "\n" +
                                       render_records_section(r.out_dir),
                                   r.beside_dir.empty() ? nullptr : &beside));
   out.written.push_back("REPORT.md");
