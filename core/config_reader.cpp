@@ -21,12 +21,30 @@ std::string index_path(const std::string& prefix, std::size_t i) {
   return prefix + "[" + std::to_string(i) + "]";
 }
 
-// "string \"nan\"", "boolean true", ...: what was found instead, kept short.
-std::string describe(const json& v) {
-  std::string text = v.dump(-1, ' ', false, json::error_handler_t::replace);
-  if (text.size() > 40) text = text.substr(0, 37) + "...";
-  return std::string(v.type_name()) + " " + text;
+// "string \"nan\"", "boolean true", "array of 3 values": what was found instead, kept short.
+// Containers are described by their size, never dumped: a dump recurses as deep as the value.
+template <class Json>
+std::string excerpt_bounded(const Json& v, std::size_t max_chars) {
+  if (v.is_array()) return "array of " + std::to_string(v.size()) + (v.size() == 1 ? " value" : " values");
+  if (v.is_object()) return "object of " + std::to_string(v.size()) + (v.size() == 1 ? " key" : " keys");
+  std::string text;
+  if (v.is_string()) {
+    const std::string& s = v.template get_ref<const std::string&>();
+    text = Json(s.size() > max_chars ? s.substr(0, max_chars) : s).dump(-1, ' ', false, json::error_handler_t::replace);
+  } else {
+    text = v.dump(-1, ' ', false, json::error_handler_t::replace);
+  }
+  if (text.size() > max_chars) text = text.substr(0, max_chars > 3 ? max_chars - 3 : 0) + "...";
+  return text;
 }
+
+template <class Json>
+std::string describe_bounded(const Json& v, std::size_t max_chars) {
+  if (v.is_structured()) return excerpt_bounded(v, max_chars);
+  return std::string(v.type_name()) + " " + excerpt_bounded(v, max_chars);
+}
+
+std::string describe(const json& v) { return describe_bounded(v, 40); }
 
 // Builds the document like nlohmann's own parser, but knows the JSON path at every
 // event, so errors (syntax, 1e999 overflow, duplicate key) can say where they are.
@@ -115,6 +133,8 @@ class PathTrackingBuilder : public nlohmann::json_sax<json> {
 
   bool open(json container) {
     const std::string path = current_path();
+    if (stack_.size() >= static_cast<std::size_t>(kMaxJsonDepth))
+      throw ConfigError(file_, path, "nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (arrays and objects)");
     stack_.push_back({insert(std::move(container)), path});
     return true;
   }
@@ -148,6 +168,21 @@ json parse_json_text(const std::string& text, const std::string& file) {
   PathTrackingBuilder builder(text, file);
   json::sax_parse(text, &builder);
   return std::move(builder.result);
+}
+
+nlohmann::ordered_json::parser_callback_t json_depth_limit(const std::string& file) {
+  return [file](int depth, nlohmann::ordered_json::parse_event_t event, nlohmann::ordered_json&) {
+    if (depth >= kMaxJsonDepth && (event == nlohmann::ordered_json::parse_event_t::object_start ||
+                                   event == nlohmann::ordered_json::parse_event_t::array_start))
+      throw std::runtime_error(file + ": nested deeper than " + std::to_string(kMaxJsonDepth) + " levels (arrays and objects)");
+    return true;
+  };
+}
+
+std::string json_excerpt(const nlohmann::json& v, std::size_t max_chars) { return excerpt_bounded(v, max_chars); }
+std::string describe_json_value(const nlohmann::json& v, std::size_t max_chars) { return describe_bounded(v, max_chars); }
+std::string describe_json_value(const nlohmann::ordered_json& v, std::size_t max_chars) {
+  return describe_bounded(v, max_chars);
 }
 
 json load_json_file(const std::string& path) {

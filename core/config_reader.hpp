@@ -35,10 +35,27 @@ class ConfigError : public std::runtime_error {
   std::string json_path_;
 };
 
+// How deep a document read by the workbench may nest (objects and arrays). Every file it reads
+// nests a few levels; the limit keeps a hostile file (100 000 levels) from exhausting the stack
+// in the recursive code that walks a document (dump, comparisons, the readers).
+inline constexpr int kMaxJsonDepth = 64;
+
 // Parses JSON text; `file` names it in messages. Rejects syntax errors (with line
-// and column), numbers that overflow to infinity (1e999) and duplicate keys, each
-// with the JSON path where it happened.
+// and column), numbers that overflow to infinity (1e999), duplicate keys and nesting
+// deeper than kMaxJsonDepth, each with the JSON path where it happened.
 nlohmann::json parse_json_text(const std::string& text, const std::string& file);
+
+// The same limit for nlohmann's own parser (documents read as ordered_json): pass it as the
+// parse callback; it throws std::runtime_error naming `file` at the first level too deep.
+nlohmann::ordered_json::parser_callback_t json_depth_limit(const std::string& file);
+
+// A value for messages, never longer than about max_chars whatever the value (a dump of a deep
+// or long one would recurse or flood): a scalar as written (a long string cut), an array or
+// object by its size ("array of 3 values"). describe_json_value puts the type first ("string
+// \"1.5\"", "number -1").
+std::string json_excerpt(const nlohmann::json& v, std::size_t max_chars = 40);
+std::string describe_json_value(const nlohmann::json& v, std::size_t max_chars = 40);
+std::string describe_json_value(const nlohmann::ordered_json& v, std::size_t max_chars = 40);
 
 // Reads and parses a file; a missing or unreadable file is a ConfigError naming it.
 nlohmann::json load_json_file(const std::string& path);

@@ -1,5 +1,5 @@
 #pragma once
-// Numbers as text, in the three forms the workbench prints them.
+// Numbers as text, in the three forms the workbench prints them, and the one form it reads.
 #include <string>
 
 namespace walker {
@@ -12,5 +12,11 @@ std::string significant_text(double v, int digits = 3);
 
 // "%.<decimals>f": figure axes and labels.
 std::string fixed_text(double v, int decimals = 2);
+
+// Reads a decimal number, the whole text: [+-] digits [. digits] [e [+-] digits] (or .5). No
+// spaces, no hex floats (0x1.2p0), no inf or nan, nothing after it: what strtod accepts beyond
+// that is a typo more often than a number. False (value untouched) when it is not one, or when
+// it overflows to infinity.
+bool parse_decimal(const std::string& text, double& value);
 
 }  // namespace walker

@@ -124,14 +124,8 @@ void SettingValues::set_text(std::string_view name, const std::string& text) {
     if (text == "false" || text == "0") return set(name, 0.0);
     throw bad(name, "expected true or false, got '" + text + "'");
   }
-  std::size_t used = 0;
   double v = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used == 0 || used != text.size()) throw bad(name, "expected a number, got '" + text + "'");
+  if (!parse_decimal(text, v)) throw bad(name, "expected a finite decimal number, got '" + text + "'");
   set(name, v);
 }
 
@@ -139,14 +133,14 @@ void SettingValues::set_json(std::string_view name, const nlohmann::json& v) {
   const Setting& s = registry_->settings()[registry_->index_of(name)];
   switch (s.kind) {
     case SettingKind::number:
-      if (!v.is_number()) throw bad(name, "expected a number, got " + v.dump());
+      if (!v.is_number()) throw bad(name, "expected a number, got " + describe_json_value(v));
       return set(name, v.get<double>());
     case SettingKind::flag:
       if (v.is_boolean()) return set(name, v.get<bool>() ? 1.0 : 0.0);
       if (v.is_number()) return set(name, v.get<double>());
-      throw bad(name, "expected true or false, got " + v.dump());
+      throw bad(name, "expected true or false, got " + describe_json_value(v));
     case SettingKind::choice:
-      if (!v.is_string()) throw bad(name, "expected one of " + s.choice_list() + ", got " + v.dump());
+      if (!v.is_string()) throw bad(name, "expected one of " + s.choice_list() + ", got " + describe_json_value(v));
       return set_text(name, v.get<std::string>());
   }
 }

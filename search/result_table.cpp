@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "core/build_info.hpp"
+#include "core/config_reader.hpp"
 
 namespace walker {
 namespace {
@@ -164,10 +165,11 @@ ordered_json read_json_file(const std::string& path) {
   std::ostringstream text;
   text << in.rdbuf();
   try {
-    return ordered_json::parse(text.str());
+    return ordered_json::parse(text.str(), json_depth_limit(path));
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": " + e.what());
   }
 }
+
 
 }  // namespace walker

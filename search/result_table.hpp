@@ -88,7 +88,7 @@ void write_json_atomic(const std::string& path, const nlohmann::ordered_json& do
 void write_result_table(const std::string& path, const nlohmann::ordered_json& table);
 
 // Parses a JSON file, keeping key order; throws std::runtime_error naming the path
-// when it is missing or not valid JSON.
+// when it is missing, not valid JSON or nested deeper than kMaxJsonDepth.
 nlohmann::ordered_json read_json_file(const std::string& path);
 
 }  // namespace walker

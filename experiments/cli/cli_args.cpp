@@ -76,10 +76,8 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<OptionS
       value = args[++i];
     }
     if (s.kind == OptionSpec::Kind::number) {
-      char* end = nullptr;
-      const double v = std::strtod(value.c_str(), &end);
-      if (value.empty() || *end != '\0') throw UsageError("--" + name + ": '" + value + "' is not a number");
-      if (!std::isfinite(v)) throw UsageError("--" + name + ": " + value + " is not finite");
+      double v = 0.0;
+      if (!parse_decimal(value, v)) throw UsageError("--" + name + ": '" + value + "' is not a finite decimal number");
       if (v < s.min_value || v > s.max_value) {
         std::ostringstream m;
         m << "--" << name << ": " << value << " is outside [" << s.min_value << ", " << s.max_value << "]";
@@ -92,6 +90,8 @@ CliArgs::CliArgs(const std::vector<std::string>& args, const std::vector<OptionS
       for (const auto& c : s.choices) list += (list.empty() ? "" : "|") + c;
       throw UsageError("--" + name + ": '" + value + "' is not one of " + list);
     }
+    // An empty text ("--record ''") would read as the option left out: say so instead.
+    if (s.kind == OptionSpec::Kind::text && value.empty()) throw UsageError("--" + name + ": an empty value");
     values_[name] = value;
   }
 }

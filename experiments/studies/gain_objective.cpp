@@ -35,13 +35,6 @@ std::vector<std::string> split(const std::string& s, char sep) {
   return out;
 }
 
-bool parse_double(const std::string& s, double& v) {
-  if (s.empty()) return false;
-  char* end = nullptr;
-  v = std::strtod(s.c_str(), &end);
-  return *end == '\0' && std::isfinite(v);
-}
-
 nlohmann::json plain(const nlohmann::ordered_json& j) { return nlohmann::json::parse(j.dump()); }
 
 }  // namespace
@@ -129,8 +122,8 @@ ParameterSpace parse_search_space(const std::string& text) {
     double lo_allowed = 0.0, hi_allowed = 0.0;
     if (!is_searchable_name(d.name, &lo_allowed, &hi_allowed))
       fail("unknown name '" + d.name + "' (a number setting of walker run --help other than duration_s)");
-    if (!parse_double(f[1], d.lower)) fail("lower bound '" + f[1] + "' is not a finite number");
-    if (!parse_double(f[2], d.upper)) fail("upper bound '" + f[2] + "' is not a finite number");
+    if (!parse_decimal(f[1], d.lower)) fail("lower bound '" + f[1] + "' is not a finite decimal number");
+    if (!parse_decimal(f[2], d.upper)) fail("upper bound '" + f[2] + "' is not a finite decimal number");
     if (f.size() == 4) {
       try {
         d.scale = scale_from_string(f[3]);
@@ -153,7 +146,9 @@ std::vector<double> parse_number_list(const std::string& text) {
   if (text.empty()) return out;
   for (const std::string& item : split(text, ',')) {
     double v = 0.0;
-    if (!parse_double(item, v)) throw std::invalid_argument("'" + item + "' is not a finite number");
+    if (!parse_decimal(item, v)) throw std::invalid_argument("'" + item + "' is not a finite decimal number");
+    // The same value twice would run the same trials twice and weigh them double.
+    if (std::find(out.begin(), out.end(), v) != out.end()) throw std::invalid_argument("'" + item + "' given twice");
     out.push_back(v);
   }
   return out;

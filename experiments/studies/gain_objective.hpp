@@ -97,7 +97,8 @@ bool is_searchable_name(const std::string& name, double* min_value = nullptr, do
 // bounds outside the name's range, lower >= upper, log with lower <= 0, a duplicate.
 ParameterSpace parse_search_space(const std::string& text);
 
-// "1.2,1.25" -> {1.2, 1.25}; throws std::invalid_argument naming the bad item.
+// "1.2,1.25" -> {1.2, 1.25} (decimal numbers, core/number_format.hpp); throws std::invalid_argument
+// naming the bad item: not a number, or a value given twice.
 std::vector<double> parse_number_list(const std::string& text);
 
 // Everything a trial needs besides the setup; shared read-only by all threads.

@@ -203,6 +203,40 @@ TEST(ConfigReader, ParsedDocumentMatchesNlohmann) {
   EXPECT_EQ(parse_json_text(text, "mem"), json::parse(text));
 }
 
+// Issue 23: 100 000 levels of [ crashed sweep, run --config, optimize --config and the record
+// reader (a recursive dump while printing the value). The limit is stated, and holds in both parsers.
+TEST(ConfigReader, NestingDeeperThanTheLimitIsRefusedNamingTheFile) {
+  const auto nested = [](int levels) { return std::string(levels, '[') + "1" + std::string(levels, ']'); };
+  EXPECT_NO_THROW(parse_json_text(nested(kMaxJsonDepth), "ok.json"));
+  const ConfigError e = config_error([&] { parse_json_text("{\"a\": " + nested(100000) + "}", "deep.json"); });
+  EXPECT_EQ(e.file(), "deep.json");
+  EXPECT_TRUE(contains(e.what(), "nested deeper than 64 levels")) << e.what();
+  EXPECT_EQ(nlohmann::ordered_json::parse(nested(kMaxJsonDepth), json_depth_limit("ok.json")).size(), 1u);
+  try {
+    const auto doc = nlohmann::ordered_json::parse(nested(100000), json_depth_limit("deep.json"));
+    ADD_FAILURE() << "accepted, " << doc.size();
+  } catch (const std::runtime_error& ex) {
+    EXPECT_TRUE(contains(ex.what(), "deep.json: nested deeper than 64 levels")) << ex.what();
+  }
+}
+
+// A message quotes a value in a few dozen characters whatever its size or depth.
+TEST(ConfigReader, DescribedValuesAreShortWhateverTheValue) {
+  json big = json::array();
+  for (int i = 0; i < 100000; ++i) big.push_back(i);
+  EXPECT_EQ(describe_json_value(big), "array of 100000 values");
+  EXPECT_EQ(describe_json_value(json::parse(std::string(60, '[') + std::string(60, ']'))), "array of 1 value");
+  EXPECT_EQ(describe_json_value(json{{"a", 1}, {"b", 2}}), "object of 2 keys");
+  EXPECT_EQ(describe_json_value(json("1.5")), "string \"1.5\"");
+  EXPECT_LE(describe_json_value(json(std::string(100000, 'x'))).size(), 50u);
+  EXPECT_EQ(json_excerpt(json(-1)), "-1");
+  const ConfigError e = config_error([&] {
+    ConfigReader r(json{{"x", big}}, "mem");
+    r.number("x", 0, 0, 1);
+  });
+  EXPECT_LT(std::string(e.what()).size(), 100u) << e.what();
+}
+
 TEST(ReadParamSet, FillsDefaultsAndRejectsNonSpecKeys) {
   const ParamSpecList specs{kDurationSpec, kGainSpec};
   ConfigReader cfg(json::parse(R"({"knee": {"gain": 3}, "ankle": {"gain": 2, "duraton_ms": 10}})"), "mem");
