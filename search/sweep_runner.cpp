@@ -56,6 +56,8 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
     nlohmann::json extra = {{"rows", rows.size()}, {"command", invocation()}};
     if (options.shard.active()) extra["shard"] = options.shard.text();
     if (options.resume && size >= 0) {
+      // The lock first: the file must not change under the reader, nor be resumed twice at once.
+      writer = CheckpointWriter::lock(path);
       CheckpointContents loaded = load_checkpoint(path, hash, &rows, options.identity, options.check_record);
       out.warnings = std::move(loaded.warnings);
       for (auto& [index, e] : loaded.finished) {
@@ -64,7 +66,7 @@ RunResult run_rows(const std::vector<ParamRow>& rows, const EvaluateFn& fn, cons
         have[index] = true;
         ++out.resumed;
       }
-      writer = CheckpointWriter::resume(path, hash, loaded.valid_bytes, options.identity, extra);
+      writer->continue_after(loaded.valid_bytes, hash, options.identity, extra);
     } else {
       if (size > 0 && !options.overwrite)
         throw std::runtime_error("checkpoint '" + path +

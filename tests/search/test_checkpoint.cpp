@@ -1,6 +1,7 @@
 #include "search/checkpoint.hpp"
 
 #include <gtest/gtest.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <atomic>
@@ -13,6 +14,7 @@
 #include <tuple>
 #include <vector>
 
+#include "core/config_reader.hpp"
 #include "search/sweep_runner.hpp"
 
 namespace walker {
@@ -32,6 +34,11 @@ std::string read_file(const std::string& path) {
 void write_file(const std::string& path, const std::string& text) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   out << text;
+}
+
+std::string replace_first(std::string s, const std::string& from, const std::string& to) {
+  const std::size_t at = s.find(from);
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
 }
 
 std::vector<ParamRow> make_rows(std::size_t n) {
@@ -261,13 +268,105 @@ TEST(Checkpoint, RunRowsPassesItsWarningsOn) {
   std::remove(path.c_str());
 }
 
+// The integrity check of each line (issue 23: an edited walk time became the table's value, and
+// a header claiming 999 rows for 160 passed).
+TEST(Checkpoint, AnEditedOrForeignRecordFailsItsIntegrityCheck) {
+  const auto rows = make_rows(3);
+  std::atomic<int> calls{0};
+  const std::string path = temp_path("integrity"), other_path = temp_path("integrity_other");
+  run_rows(rows, CountingFn{&calls}, opts(path, false));
+  RunOptions other = opts(other_path, false);
+  other.spec["duration_s"] = 11;  // another run: its lines are keyed by another spec hash
+  run_rows(rows, CountingFn{&calls}, other);
+  const std::string hash = run_spec_hash(opts(path, true).spec, rows);
+  const std::string text = read_file(path), foreign = read_file(other_path);
+  auto refusal = [&](const std::string& changed) {
+    write_file(path, changed);
+    try {
+      load_checkpoint(path, hash, &rows);
+      return std::string("accepted");
+    } catch (const ConfigError& e) {
+      return std::string(e.what());
+    }
+  };
+  const std::size_t line2 = text.find('\n') + 1, line3 = text.find('\n', line2) + 1;
+  // A value changed by hand: the record still parses, its check does not hold.
+  std::string edited = text;
+  const std::size_t score = edited.find("\"score\":", line2);
+  ASSERT_LT(score, line3);
+  edited.insert(score + 8, "1");
+  EXPECT_NE(refusal(edited).find("line 2: the record fails its integrity check"), std::string::npos) << refusal(edited);
+  // The same line of another run's checkpoint (same row, same params).
+  std::string mixed = text;
+  for (std::size_t k = foreign.find('\n') + 1; k < foreign.size();) {
+    const std::size_t end = foreign.find('\n', k) + 1;
+    const std::string line = foreign.substr(k, end - k);
+    if (line.rfind("{\"row_index\":" + std::to_string(0) + ",", 0) == 0) mixed.replace(line2, text.find('\n', line2) + 1 - line2, line);
+    k = end;
+  }
+  ASSERT_NE(mixed, text);
+  EXPECT_NE(refusal(mixed).find("fails its integrity check"), std::string::npos) << refusal(mixed);
+  // Without its check: not a line this walker wrote.
+  std::string bare = text;
+  bare.erase(bare.find(",\"check\":\"", line2), 27);
+  EXPECT_NE(refusal(bare).find("line 2: the record has no integrity check"), std::string::npos) << refusal(bare);
+  // The header's row count must be this run's, and the header has a check of its own.
+  EXPECT_NE(refusal(replace_first(text, "\"rows\":3,", "\"rows\":999,")).find("the header claims 999 rows, this run has 3"),
+            std::string::npos);
+  const std::string header_edited = replace_first(text, "\"command\":[]", "\"command\":[\"x\"]");
+  ASSERT_NE(header_edited, text);
+  EXPECT_NE(refusal(header_edited).find("line 1: the header fails its integrity check"), std::string::npos) << refusal(header_edited);
+  // Unchanged, it loads.
+  EXPECT_EQ(refusal(text), "accepted");
+  std::remove(path.c_str());
+  std::remove(other_path.c_str());
+}
+
+// One writer per checkpoint: the second is refused while the first holds the lock, and nothing of
+// the file is truncated by the refused one.
+TEST(Checkpoint, ASecondWriterIsRefusedWhileTheFirstHoldsTheLock) {
+  const std::string path = temp_path("lock");
+  std::remove(path.c_str());
+  auto first = CheckpointWriter::create(path, "0123456789abcdef");
+  ParamRow r;
+  r.values = {{"a", 1.0}};
+  Evaluation e;
+  e.score = 1.0;
+  first->append(0, r, e);
+  const std::string written = read_file(path);
+  try {
+    CheckpointWriter::create(path, "0123456789abcdef");
+    FAIL() << "a second writer was let in";
+  } catch (const ConfigError& ex) {
+    EXPECT_NE(std::string(ex.what()).find("another walker process is writing"), std::string::npos) << ex.what();
+  }
+  EXPECT_THROW(CheckpointWriter::lock(path), ConfigError);
+  EXPECT_EQ(read_file(path), written);
+  first.reset();  // released
+  EXPECT_NO_THROW(CheckpointWriter::lock(path));
+  std::remove(path.c_str());
+}
+
+// A checkpoint path that is a link or a FIFO is never opened for writing (a FIFO would block).
+TEST(Checkpoint, ALinkOrAFifoIsNotACheckpoint) {
+  const std::string target = temp_path("link_target"), link = temp_path("link"), fifo = temp_path("fifo");
+  for (const auto& p : {target, link, fifo}) std::remove(p.c_str());
+  write_file(target, "keep");
+  ASSERT_EQ(::symlink(target.c_str(), link.c_str()), 0);
+  ASSERT_EQ(::mkfifo(fifo.c_str(), 0644), 0);
+  EXPECT_THROW(CheckpointWriter::create(link, "0123456789abcdef"), ConfigError);
+  EXPECT_THROW(CheckpointWriter::create(fifo, "0123456789abcdef"), ConfigError);
+  EXPECT_EQ(read_file(target), "keep");
+  for (const auto& p : {target, link, fifo}) std::remove(p.c_str());
+}
+
 TEST(Checkpoint, RecordLineIsOneLineWithRowIndexFirst) {
   ParamRow r;
   r.values = {{"B_knee", 0.5}, {"B_ankle", 0.1}};
   Evaluation e;
   e.score = 1.5;
   e.status = "error: bad \xff byte";  // invalid UTF-8 must not throw
-  const std::string line = checkpoint_record_line(3, r, e);
+  const std::string line = checkpoint_record_line(3, r, e, "0123456789abcdef");
   EXPECT_EQ(line.find('\n'), line.size() - 1);
   EXPECT_EQ(line.rfind("{\"row_index\":3,\"params\":{\"B_knee\":0.5,\"B_ankle\":0.1}", 0), 0u) << line;
 }
