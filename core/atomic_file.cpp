@@ -9,15 +9,19 @@
 #include <filesystem>
 #include <stdexcept>
 
+#include "core/output_folder.hpp"
 #include "core/output_rank.hpp"
+#include "core/usage_error.hpp"
 
 namespace walker {
 namespace {
 
 namespace fs = std::filesystem;
 
+// A UsageError (exit 2): what stops the write is the path given or its device (not writable,
+// full, failing), which the user fixes; the file at the path is left as it was.
 [[noreturn]] void fail_write(const std::string& path, const std::string& what) {
-  throw std::runtime_error("cannot write " + path + ": " + what);
+  throw UsageError("cannot write " + path + ": " + what);
 }
 
 std::string errno_text() { return std::strerror(errno); }
@@ -32,6 +36,9 @@ void write_text_atomic(const std::string& path, const std::string& text) {
   // create their own output folder, and only inside an existing parent).
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) fail_write(path, "folder '" + dir.string() + "' does not exist");
+  // rename() would replace whatever is there: a device node, a FIFO, a link. Only a regular file
+  // may be replaced (checked again just before the rename).
+  if (const std::string problem = output_file_problem(path); !problem.empty()) fail_write(path, "it " + problem);
 
   // The temporary lives in the target's directory, so rename() stays on one file
   // system and is atomic. The counter keeps two threads of one process apart.
@@ -59,6 +66,10 @@ void write_text_atomic(const std::string& path, const std::string& text) {
     const std::string reason = "close failed: " + errno_text();
     ::unlink(tmp.c_str());
     fail_write(path, reason);
+  }
+  if (const std::string problem = output_file_problem(path); !problem.empty()) {
+    ::unlink(tmp.c_str());
+    fail_write(path, "it " + problem);
   }
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string reason = "rename from " + tmp + " failed: " + errno_text();

@@ -182,6 +182,15 @@ long TrialSetup::steps_per_control() const {
   return n;
 }
 
+void TrialSetup::check_consistent() const {
+  steps_per_control();
+  const double on = number("support_on_fraction"), off = number("support_off_fraction");
+  // SupportPhase's hysteresis: a foot that loads at `on` must unload below it.
+  if (!(off < on))
+    throw std::invalid_argument("support_off_fraction: " + shortest_text(off) + " must be below support_on_fraction (" +
+                                shortest_text(on) + ")");
+}
+
 TrialSetup read_trial_setup(ConfigReader& cfg, TrialSetup base) {
   base.read(cfg);
   return base;

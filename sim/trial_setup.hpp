@@ -47,6 +47,11 @@ class TrialSetup : public SettingValues {
   PhysicsSettings physics() const;
   // Physics steps per control step (control_dt_s / dt_s, checked to be whole).
   long steps_per_control() const;
+  // The constraints between settings, which no single setting's range can say: control_dt_s a
+  // whole multiple of dt_s, support_off_fraction below support_on_fraction. Throws
+  // std::invalid_argument "<name>: ... <other name> ..." naming both. Call it where the settings
+  // are read, before any trial (the trial itself would only fail later, row by row).
+  void check_consistent() const;
 };
 
 // Reads a setup document (the sections above, each optional) on top of `base`; strict.

@@ -17,7 +17,7 @@ std::vector<OptionSpec> batch_options(const BatchRequest& d) {
                           "rows whose start phases disagree run again at this many phases in all (0 = never)"}),
        OptionSpec::flag("quick", "short smoke version: the spec's quick_duration_s, 3-point frequency grids, 1 start phase"),
        OptionSpec::flag("resume", "continue an interrupted run from its checkpoint in the output folder"),
-       OptionSpec::flag("force", "start over although an interrupted run's checkpoint exists"),
+       OptionSpec::flag("force", "start over although an interrupted run's checkpoint exists, or replace the results of an earlier run in the output folder"),
        OptionSpec::flag("keep_checkpoint", "keep the checkpoint after a complete run"),
        OptionSpec::text("shard", "", "K/N: run only the K-th of N slices of the trials into its own checkpoint (job arrays; walker merge joins them)"),
        OptionSpec::flag("no_figures", "skip the SVG figures")},
@@ -46,7 +46,7 @@ void read_batch_options(const CliArgs& args, const Args& argv, const std::string
   apply_setup_options(args, r.run.model, model_sections());
   // Whether each model setting acts is checked against the rows (reproduce, run_sweep).
   try {
-    r.run.model.steps_per_control();
+    r.run.model.check_consistent();
   } catch (const std::invalid_argument& e) {
     throw UsageError(std::string("--") + e.what());
   }

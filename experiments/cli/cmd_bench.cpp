@@ -38,7 +38,10 @@ int cmd_bench(const Args& argv) {
                           "and servos included) for several stepper/dt settings side by side.",
                           specs))
     return 0;
-  if (!args.text("out").empty()) require_writable_parent(args.text("out"), "--out");
+  if (!args.text("out").empty()) {
+    require_output_file(args.text("out"), "--out");
+    require_distinct_paths({{"--out", args.text("out")}}, {{"--csv", args.text("csv")}});
+  }
   const Trajectory walk = trajectory_from_csv(WalkCsv::read(args.text("csv")));
   const bool quick = args.flag("quick");
   // --quick means one repeat, unless --repeats says otherwise.

@@ -18,7 +18,7 @@ int cmd_fidelity(const Args& argv) {
       OptionSpec::whole({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
       OptionSpec::flag("quick", "smoke version: two screening models, one refinement, short trials"),
       OptionSpec::flag("resume", "continue an interrupted study from its stage checkpoints"),
-      OptionSpec::flag("force", "start over although an interrupted study's checkpoints exist")};
+      OptionSpec::flag("force", "start over although an interrupted study's checkpoints exist, or replace a finished <out>/fidelity.json")};
   const CliArgs args(argv, specs);
   if (print_help_if_asked(args, "walker fidelity [options]",
                           "Screen the readings of the thesis and the physics profiles on the calibration\n"

@@ -28,7 +28,10 @@ int cmd_learn(const Args& argv) {
   if (!std::filesystem::exists(csv_path)) throw UsageError("--csv: no such file '" + csv_path + "'");
   std::string gait_path = args.text("from_gait");
   // Both outputs checked before the learning, which takes a while.
-  if (gait_path.empty()) require_writable_parent(args.text("out"), "--out");
+  if (gait_path.empty()) {
+    require_output_file(args.text("out"), "--out");
+    require_distinct_paths({{"--out", args.text("out")}}, {{"--csv", csv_path}});
+  }
   if (!args.text("figures").empty()) require_out_folder(args.text("figures"), "--figures");
   if (gait_path.empty()) {
     gait_path = args.text("out");

@@ -90,7 +90,7 @@ int cmd_optimize(const Args& argv) {
           specs))
     return 0;
 
-  require_writable_parent(args.text("out"), "--out");
+  require_output_file(args.text("out"), "--out");
   OptimizeSettings s;
   if (!args.text("config").empty()) read_optimize_config(args.text("config"), s);
   try {
@@ -124,7 +124,10 @@ int cmd_optimize(const Args& argv) {
     replay = (o.size() > 5 && o.compare(o.size() - 5, 5, ".json") == 0 ? o.substr(0, o.size() - 5) : o) + "_replay.html";
   }
   if (replay == "none") replay.clear();
-  if (!replay.empty()) require_writable_parent(replay, "--replay");
+  if (!replay.empty()) require_output_file(replay, "--replay");
+  require_distinct_paths({{"--out", args.text("out")}, {"--replay", replay}},
+                         {{"--config", args.text("config")}, {"--gait", args.text("gait")},
+                          {"--three_js", replay.empty() ? "" : args.text("three_js")}});
   if (!replay.empty()) {
     try {
       load_three_js(args.text("three_js"));  // before the search, not after it

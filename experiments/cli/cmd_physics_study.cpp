@@ -29,7 +29,8 @@ int cmd_physics_study(const Args& argv) {
                           specs))
     return 0;
   const bool quick = args.flag("quick");
-  require_writable_parent(args.text("out"), "--out");
+  require_output_file(args.text("out"), "--out");
+  require_distinct_paths({{"--out", args.text("out")}}, {{"--csv", args.text("csv")}});
   const Trajectory walk = trajectory_from_csv(WalkCsv::read(args.text("csv")));
   const auto gait = load_gait(default_gait_path());
   struct Setting {

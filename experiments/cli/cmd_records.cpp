@@ -39,6 +39,7 @@ int cmd_records(const Args& argv) {
                                            "(experiments/FAST_STUDIES.md)"),
       OptionSpec::flag("quick", "smoke version: budget 6, 2 levels per ladder, 3 s / 4 s trials, 2 check phases, no progress minimum"),
       OptionSpec::flag("quiet", "no progress on stderr"),
+      OptionSpec::flag("force", "replace the records.json of an earlier run in --out"),
       OptionSpec::text("replays", "all", "replay pages of each record's final trial in <out>/replays/: all or none"),
       OptionSpec::text("three_js", default_three_js_path(), "three.js inlined into the replay pages (Debian libjs-three)")};
   specs = concat(specs, setup_options(model_sections()));
@@ -67,7 +68,11 @@ int cmd_records(const Args& argv) {
     return 0;
 
   const std::string out = args.text("out");
-  require_out_folder(out, "--out");  // before the ladders, not after them
+  // Before the ladders, not after them: the folder, the files, and no finished result replaced.
+  require_out_folder(out, "--out");
+  require_output_file_in(out, "records.json", "--out");
+  require_out_subfolder(out + "/replays", "--out");
+  require_no_earlier_results({out + "/records.json"}, args.flag("force"), args.flag("quick"), "--out");
   RecordsRequest request;
   RecordSettings& st = request.settings;
   if (args.flag("quick")) st = quick_record_settings();
@@ -124,12 +129,7 @@ int cmd_records(const Args& argv) {
   RecordsResult result = run_records_study(request, ctx);
   write_records(request, result, ctx, out, replays ? args.text("three_js") : std::string());
 
-  for (const auto& r : result.table["records"]) {
-    std::cout << r["id"].get<std::string>() << ": ours ";
-    const auto& v = r["ours"]["value"];
-    std::cout << (v.is_null() ? std::string("none") : v.dump()) << " " << r["unit"].get<std::string>() << " (thesis "
-              << r["thesis"]["value"].dump() << "), " << r["levels"].size() << " levels\n";
-  }
+  std::cout << records_summary(result.table);
   std::cout << "records: " << result.evaluations << " evaluations, " << result.trials << " trials in "
             << result.wall_time_s << " s on " << result.threads << " threads; wrote " << out << "/records.json\n";
   return 0;

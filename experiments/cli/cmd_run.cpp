@@ -36,13 +36,20 @@ int cmd_run(const Args& argv) {
   apply_setup_options(args, setup);
   require_effective(setup);
   try {
-    setup.steps_per_control();
+    setup.check_consistent();
   } catch (const std::invalid_argument& e) {
-    throw UsageError(std::string("--") + e.what());
+    if (args.text("config").empty()) throw UsageError(std::string("--") + e.what());
+    throw UsageError(std::string(e.what()) + " (the setup of --config " + args.text("config") + " with the options)");
   }
   const std::string record_path = args.text("record"), view = args.text("view");
-  if (!record_path.empty()) require_writable_parent(record_path, "--record");
-  if (!view.empty()) require_writable_parent(view, "--view");
+  if (!record_path.empty()) require_output_file(record_path, "--record");
+  if (!view.empty()) require_output_file(view, "--view");
+  const std::string config = args.text("config");
+  require_distinct_paths({{"--record", record_path}, {"--view", view}},
+                         {{"--config", config.substr(0, config.find('#'))}, {"--gait", args.text("gait")},
+                          {"--three_js", view.empty() ? "" : args.text("three_js")}});
+  if (args.has("record_hz") && record_path.empty() && view.empty())
+    throw UsageError("--record_hz does nothing without --record or --view");
   RecordOptions record;
   record.record = !record_path.empty() || !view.empty();
   record.record_dt_s = 1.0 / args.number("record_hz");

@@ -39,7 +39,8 @@ int cmd_scaling_laws(const Args& argv) {
       OptionSpec::number({"patience", "1", static_cast<double>(d.patience), 1, 100, "fast: non-walking speeds in a row before a seed's climb stops"}),
       OptionSpec::flag("quick", "smoke version: budget 6, speeds 1.0 and 1.1, 2 seeds, 3 s / 4 s trials, one search phase, held-out 1.05"),
       OptionSpec::flag("no_figure", "skip the SVG figure"),
-      OptionSpec::flag("quiet", "no progress on stderr")};
+      OptionSpec::flag("quiet", "no progress on stderr"),
+      OptionSpec::flag("force", "replace the scaling_laws.json of an earlier run in --out")};
   specs = concat(specs, setup_options(model_sections()));
   const CliArgs args(argv, specs);
   if (print_help_if_asked(
@@ -65,8 +66,13 @@ int cmd_scaling_laws(const Args& argv) {
     return 0;
 
   const std::string out = args.text("out");
-  require_out_folder(out, "--out");  // before the optimisations, not after them
   const bool quick = args.flag("quick");
+  // Before the optimisations, not after them: the folder, the files, and no finished result replaced.
+  require_out_folder(out, "--out");
+  require_output_file_in(out, "scaling_laws.json", "--out");
+  require_out_subfolder(out + "/figures", "--out");
+  require_output_file_in(out + "/figures", "scaling_laws.svg", "--out");
+  require_no_earlier_results({out + "/scaling_laws.json"}, args.flag("force"), quick, "--out");
   ScalingLawsRequest request;
   ScalingLawsSettings& st = request.settings;
   if (quick) st = quick_scaling_laws_settings();

@@ -42,7 +42,8 @@ int cmd_view(const Args& argv) {
     const auto slash = recording.rfind('/');
     out = (dot != std::string::npos && (slash == std::string::npos || dot > slash) ? recording.substr(0, dot) : recording) + ".html";
   }
-  require_writable_parent(out, "--out");
+  require_output_file(out, "--out");
+  require_distinct_paths({{"--out", out}}, {{"the recording", recording}, {"--three_js", args.text("three_js")}});
   const nlohmann::json doc = read_recording_file(recording);
   write_text_atomic(out, viewer_page_html(doc.dump(), load_three_js(args.text("three_js"))));
   std::cout << "wrote " << out << "\n";

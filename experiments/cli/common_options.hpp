@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "core/earlier_results.hpp"
 #include "core/output_folder.hpp"
 #include "experiments/cli/cli_args.hpp"
 

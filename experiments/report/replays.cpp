@@ -1,5 +1,6 @@
 #include "experiments/report/replays.hpp"
 
+#include "core/output_folder.hpp"
 #include "core/output_rank.hpp"
 
 #include <filesystem>
@@ -80,7 +81,7 @@ nlohmann::ordered_json write_table_replays(const ExperimentSpec& spec, const nlo
   const std::string why = spec.kind == SpecKind::best_frequency ? "the first row, at our best speed" : "the thesis's best row";
   const std::string label = trow.value("label", "");
   const std::string title = spec.id + " row " + std::to_string(row) + (label.empty() ? "" : " (" + label + ")") + ": " + why;
-  fs::create_directory(dir);  // inside out_dir, which exists
+  make_out_subfolder(dir.string(), "--out");  // inside out_dir, which exists
   const TrialResult r = write_trial_replay((dir / name).string(), title, setup, gait, kReplayHz, three_js_path);
   nlohmann::ordered_json e;
   e["row"] = row;

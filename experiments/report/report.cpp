@@ -142,7 +142,7 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
     const auto it = t.find(id);
     if (it == t.end()) continue;
     const ojson& a = it->second["agreement"];
-    o << "| [" << id << "](#" << id << ") | " << cell(it->second["section"]) << " | " << it->second["rows"].size() << " | "
+    o << "| [" << id << "](#" << id << ")" << (it->second.value("quick", false) ? " (quick)" : "") << " | " << cell(it->second["section"]) << " | " << it->second["rows"].size() << " | "
       << share(a) << " | " << cell(a.value("rank_correlation", ojson(nullptr))) << " |";
     if (beside) o << " " << (beside_table(id) ? share((*beside_table(id))["agreement"]) : "–") << " |";
     o << "\n";
@@ -169,7 +169,10 @@ std::string render_report(const TablesById& t, const std::vector<std::string>& o
     const auto it = t.find(id);
     if (it == t.end()) continue;
     const ojson& tbl = it->second;
-    o << "\n### " << id << "\n\n" << "Section " << cell(tbl["section"]) << ". " << tbl.value("about", "") << "\n\n";
+    o << "\n### " << id << "\n\n";
+    // A quick table beside full ones (walker reproduce --quick --only ... --force) says so.
+    if (tbl.value("quick", false)) o << "**Quick run (--quick): shortened trials, one start phase; not a result.**\n\n";
+    o << "Section " << cell(tbl["section"]) << ". " << tbl.value("about", "") << "\n\n";
     if (!tbl["assumptions"].empty()) {
       o << "Assumptions:\n";
       for (const auto& a : tbl["assumptions"]) o << "- " << a.get<std::string>() << "\n";

@@ -131,6 +131,7 @@ std::string render_sweep_report(const ojson& t, const ojson& run, const std::vec
   const std::string title = t.value("title", "").empty() ? t.value("id", "") : t.value("title", "");
   o << "# " << title << "\n\n";
   o << "Produced by `" << run.value("command", "walker sweep") << "`; never edited by hand.\n\n";
+  if (t.value("quick", false)) o << "**Quick run (--quick): shortened trials, one start phase; not a result.**\n\n";
   if (!t.value("about", "").empty()) o << t.value("about", "") << "\n\n";
   o << "| | |\n|---|---|\n";
   const ojson& c = t["context"];

@@ -1,6 +1,7 @@
 #include "experiments/spec/experiment_spec.hpp"
 
 #include <algorithm>
+#include <map>
 #include <set>
 
 #include "core/config_reader.hpp"
@@ -24,13 +25,59 @@ const std::vector<std::string>& spec_measures() {
   return m;
 }
 
+const std::vector<std::string>& reserved_table_ids() {
+  static const std::vector<std::string> ids = {"REPORT", "records", "fidelity", "scaling_laws", "physics_study", "reproduce"};
+  return ids;
+}
+
 namespace {
 
+// Starts with a letter or digit: a leading '.' would hide the outputs (and '..' leave the folder).
 bool valid_id(const std::string& id) {
-  if (id.empty() || id.size() > 100) return false;
+  if (id.empty() || id.size() > 100 || !std::isalnum(static_cast<unsigned char>(id[0]))) return false;
   for (char c : id)
     if (!(std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.')) return false;
-  return id != "." && id != "..";
+  return true;
+}
+
+std::string lower_case(std::string s) {
+  for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return s;
+}
+
+// Text that goes into one Markdown table cell or heading: no '|' (a column break) and no line
+// break or other control character.
+bool one_line_cell(const std::string& text) {
+  for (char c : text)
+    if (c == '|' || static_cast<unsigned char>(c) < 0x20 || c == 0x7f) return false;
+  return true;
+}
+
+// The settings a stand row reads: the physics that the stand runs under and the gravity vector;
+// everything else (the CPG, the reflexes, the condition's speed...) never acts in a stand.
+bool read_by_stand(const Setting& s) {
+  return (s.section == "physics" && s.name != "sensor_delay_steps") || s.name == "gravity_mps2" || s.name == "slope_deg";
+}
+
+// A row's values that its kind never reads: a stand reads read_by_stand(); best_frequency sets
+// the speed from its grid.
+std::string unread_by_kind(SpecKind kind, const std::string& name) {
+  if (kind == SpecKind::stand && !read_by_stand(*trial_registry()->find(name)))
+    return "a stand spec reads only the physics, gravity_mps2 and slope_deg settings (and a row's pose and seconds)";
+  if (kind == SpecKind::best_frequency && name == "speed") return "a best_frequency spec sets the speed from its frequency_grid";
+  return "";
+}
+
+// The trials a row runs, as a key: every setting's value and, for a stand, the pose and the
+// seconds; -0.0 read as 0.0 (the same trial).
+std::vector<double> trial_key(const TrialSetup& t, const SpecRow& row, SpecKind kind) {
+  std::vector<double> key;
+  for (const Setting& st : t.registry().settings()) key.push_back(t.value(st.name) + 0.0);
+  if (kind == SpecKind::stand) {
+    for (int d = 0; d < kDofCount; ++d) key.push_back(row.pose_set[d] ? row.pose_rad[d] + 0.0 : -1e300);
+    key.push_back(row.stand_seconds);
+  }
+  return key;
 }
 
 // "B_ankle=0.2, knee=true"
@@ -78,8 +125,13 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   s.source = cfg.node();
   cfg.require("id");
   s.id = cfg.string("id", "");
-  if (!valid_id(s.id)) cfg.fail("id", "use letters, digits, '_', '-' and '.' only (it names the output files)");
+  if (!valid_id(s.id))
+    cfg.fail("id", "use letters, digits, '_', '-' and '.' only, starting with a letter or digit (it names the output files)");
+  for (const std::string& r : reserved_table_ids())
+    if (lower_case(s.id) == lower_case(r))
+      cfg.fail("id", "'" + s.id + "' is reserved: it names a file the commands write beside the tables (" + r + ".*)");
   s.title = cfg.string("title", "");
+  if (!one_line_cell(s.title)) cfg.fail("title", "one line without '|' (it heads the table in the report)");
   const std::string kind = cfg.string("kind", "trials", {"trials", "stand", "best_frequency"});
   s.kind = kind == "trials" ? SpecKind::trials : kind == "stand" ? SpecKind::stand : SpecKind::best_frequency;
   s.about = cfg.string("about", "");
@@ -91,16 +143,23 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
     ConfigReader t = cfg.child("thesis");
     t.require("table");
     s.thesis_table = t.string("table", "");
+    s.thesis_key_given = t.has("key");
     s.thesis_key = t.string("key", s.measure);
   }
   s.frequency_grid = cfg.numbers("frequency_grid", {}, 0.05, 5.0);
   if (s.kind == SpecKind::best_frequency && s.frequency_grid.empty())
     cfg.fail("frequency_grid", "a best_frequency spec needs a frequency grid");
+  if (s.kind != SpecKind::best_frequency && cfg.has("frequency_grid"))
+    cfg.fail("frequency_grid", "does nothing: only a best_frequency spec has a frequency grid");
   s.quick_duration_s = cfg.number("quick_duration_s", 4.0, 0.1, 600.0);
 
   for (ConfigReader row : cfg.children("rows")) {
     SpecRow r;
     r.label = row.string("label", "");
+    if (!one_line_cell(r.label)) row.fail("label", "one line without '|' (it is a cell of the report's Markdown table)");
+    if (s.kind != SpecKind::stand)
+      for (const char* stand_only : {"pose", "seconds"})
+        if (row.has(stand_only)) row.fail(stand_only, "does nothing: only the rows of a stand spec have a pose and seconds");
     if (row.has("thesis_value")) {
       const nlohmann::json& tv = row.node().at("thesis_value");
       if (!(tv.is_number() || tv == "inf")) row.fail("thesis_value", "a number or \"inf\"");
@@ -124,8 +183,15 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
     r.stand_seconds = row.number("seconds", 5.0, 0.1, 600.0);
     s.rows.push_back(std::move(r));
   }
+  if (s.rows.size() > kMaxSpecRows)
+    cfg.fail("rows", std::to_string(s.rows.size()) + " rows, more than the " + std::to_string(kMaxSpecRows) + " a spec may have");
   if (cfg.has("sweep")) {
-    for (const SweepRow& generated : expand_sweep(cfg.child("sweep"))) {
+    const std::size_t room = kMaxSpecRows - s.rows.size();
+    const std::vector<SweepRow> sweep_rows = expand_sweep(cfg.child("sweep"), room);
+    if (sweep_rows.size() > room)
+      cfg.fail("sweep", std::to_string(sweep_rows.size()) + " rows after " + std::to_string(s.rows.size()) +
+                            " explicit ones: more than the " + std::to_string(kMaxSpecRows) + " a spec may have");
+    for (const SweepRow& generated : sweep_rows) {
       SpecRow r;
       ConfigReader where = cfg.child("sweep");
       for (const auto& [key, value] : generated) r.values.emplace_back(key, checked_value(where, key, value));
@@ -152,15 +218,57 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   // nothing in that row, or a base value that does nothing in every row, is an error.
   std::vector<TrialSetup> setups;
   for (std::size_t i = 0; i < s.rows.size(); ++i) setups.push_back(row_setup(s, i, TrialSetup{}));
+  // A row's value its kind never reads would be labelled as if it changed the row.
+  for (std::size_t i = 0; i < s.rows.size(); ++i)
+    for (const auto& [name, v] : s.rows[i].values)
+      if (const std::string why = unread_by_kind(s.kind, name); !why.empty())
+        throw ConfigError(file, "rows[" + std::to_string(i) + "]." + name, "does nothing: " + why);
+  // Two rows that run the same trials (B_ankle 0 and -0.0) are one row under two labels.
+  std::map<std::vector<double>, std::size_t> trials;
+  for (std::size_t i = 0; i < s.rows.size(); ++i) {
+    const auto [it, fresh] = trials.emplace(trial_key(setups[i], s.rows[i], s.kind), i);
+    if (!fresh)
+      throw ConfigError(file, "rows[" + std::to_string(i) + "]",
+                        "row '" + s.rows[i].label + "' runs the same trials as rows[" + std::to_string(it->second) + "] ('" +
+                            s.rows[it->second].label + "')");
+  }
   const TrialSetup base_only = apply_spec_base(TrialSetup{}, s.base, file);
   for (const Setting& st : trial_registry()->settings()) {
     if (!base_only.is_explicit(st.name)) continue;
+    if (const std::string why = unread_by_kind(s.kind, st.name); !why.empty())
+      throw ConfigError(file, "base." + st.section + "." + st.name, "does nothing: " + why);
     const bool acts = std::any_of(setups.begin(), setups.end(), [&](const TrialSetup& t) { return t.in_effect(st.name); });
     if (!acts)
       throw ConfigError(file, "base." + st.section + "." + st.name,
                         "does nothing in any row (" + setups.front().why_idle(st.name) + ")");
   }
   return s;
+}
+
+void check_thesis_column(const ExperimentSpec& spec, const nlohmann::json& thesis_tables) {
+  if (spec.thesis_table.empty()) return;
+  const nlohmann::json* table = nullptr;
+  for (const auto& t : thesis_tables)
+    if (t.is_object() && t.value("id", std::string()) == spec.thesis_table) table = &t;
+  if (!table) throw ConfigError(spec.path, "thesis.table", "'" + spec.thesis_table + "' is not a thesis table");
+  const nlohmann::json& rows = table->contains("rows") && table->at("rows").is_array() ? table->at("rows") : nlohmann::json::array();
+  // Row i is set beside thesis row i: another row count would compare rows that do not belong together.
+  if (rows.size() != spec.rows.size())
+    throw ConfigError(spec.path, "thesis.table",
+                      "thesis table '" + spec.thesis_table + "' has " + std::to_string(rows.size()) + " rows, this spec " +
+                          std::to_string(spec.rows.size()) + " (row i is set beside thesis row i)");
+  bool any = false;
+  for (const auto& r : rows) any = any || (r.is_object() && r.contains(spec.thesis_key));
+  if (!any) {
+    std::set<std::string> keys;
+    for (const auto& r : rows)
+      if (r.is_object())
+        for (const auto& [k, v] : r.items()) keys.insert(k);
+    std::string list;
+    for (const auto& k : keys) list += (list.empty() ? "" : ", ") + k;
+    throw ConfigError(spec.path, spec.thesis_key_given ? "thesis.key" : "thesis",
+                      "no row of thesis table '" + spec.thesis_table + "' has \"" + spec.thesis_key + "\" (its keys: " + list + ")");
+  }
 }
 
 ExperimentSpec read_experiment_spec(const std::string& path) {
@@ -176,7 +284,7 @@ TrialSetup row_setup(const ExperimentSpec& spec, std::size_t row, const TrialSet
       throw ConfigError(spec.path, "rows[" + std::to_string(row) + "]." + name,
                         "does nothing in row '" + r.label + "': " + s.why_idle(name));
   try {
-    s.steps_per_control();
+    s.check_consistent();
   } catch (const std::invalid_argument& e) {
     throw ConfigError(spec.path, "rows[" + std::to_string(row) + "]", e.what());
   }

@@ -58,6 +58,7 @@ struct ExperimentSpec {
   std::string measure = "walk_time_s";
   std::string thesis_table;            // "" = no thesis column
   std::string thesis_key;
+  bool thesis_key_given = false;       // the key was written (else it is the measure)
   nlohmann::json findings = nlohmann::json::array();
   std::vector<double> frequency_grid;
   double quick_duration_s = 4.0;
@@ -65,7 +66,19 @@ struct ExperimentSpec {
   nlohmann::json source;               // the file as read, for hashing and the result table
 };
 
-// Throws ConfigError naming the file and JSON path.
+// The most rows a spec may have (explicit and generated): checked from the sweep's sizes before
+// any row is made, so that a product of two long ranges is an error, not gigabytes.
+inline constexpr std::size_t kMaxSpecRows = 10000;
+
+// Ids a spec may not have: they name the files the commands write beside the tables
+// (REPORT.md, records.json, fidelity.json, scaling_laws.json, physics_study.json, the
+// reproduce checkpoint), compared ignoring case.
+const std::vector<std::string>& reserved_table_ids();
+
+// Throws ConfigError naming the file and JSON path. Besides every key's own check it refuses
+// what would mean something else than it says: a label that would break the Markdown table
+// ('|', a line break), two rows that run the same trials, a setting a row of this kind never
+// reads (a gain in a stand spec, a speed in a best_frequency spec, whose grid sets it).
 ExperimentSpec read_experiment_spec(const std::string& path);
 // The same from a parsed document (`file` names it in messages).
 ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::string& file);
@@ -85,5 +98,10 @@ TrialSetup apply_spec_base(const TrialSetup& model, const nlohmann::json& base, 
 
 // Measures a spec may name (TrialResult fields, and the stand/best-frequency results).
 const std::vector<std::string>& spec_measures();
+
+// The thesis column against the thesis table it names (`thesis_tables`: the "tables" array of
+// thesis_tables.json): the table must exist, have as many rows as the spec (row i is set beside
+// row i) and hold the key in its rows. Throws ConfigError naming the spec file and thesis.*.
+void check_thesis_column(const ExperimentSpec& spec, const nlohmann::json& thesis_tables);
 
 }  // namespace walker

@@ -31,7 +31,8 @@ void check_ref(ConfigReader& where, const std::string& key, const nlohmann::json
       ((ref.contains("row") && ref["row"].is_string() && ref.size() == 2) ||
        (ref.contains("all") && ref["all"] == true && ref.size() == 2)))
     return;
-  where.fail(key, "a row is a label, {\"table\": id, \"row\": label} or {\"table\": id, \"all\": true}; got " + ref.dump());
+  where.fail(key, "a row is a label, {\"table\": id, \"row\": label} or {\"table\": id, \"all\": true}; got " +
+                     describe_json_value(ref));
 }
 
 void check_refs(ConfigReader& where, const std::string& key, const ExperimentSpec& spec) {
@@ -286,6 +287,43 @@ class Evaluator {
 };
 
 }  // namespace
+
+namespace {
+
+// Every {"table": id, ...} reference under a claim, with the claim's JSON path.
+void collect_table_refs(const nlohmann::json& v, const std::string& path,
+                        std::vector<std::pair<std::string, const nlohmann::json*>>& out) {
+  if (v.is_object() && v.contains("table") && v["table"].is_string()) {
+    out.emplace_back(path, &v);
+    return;
+  }
+  if (v.is_array())
+    for (std::size_t i = 0; i < v.size(); ++i) collect_table_refs(v[i], path + "[" + std::to_string(i) + "]", out);
+  if (v.is_object() && !v.contains("power_law"))
+    for (const auto& [k, x] : v.items()) collect_table_refs(x, path + "." + k, out);
+}
+
+}  // namespace
+
+void check_finding_tables(const std::vector<ExperimentSpec>& specs) {
+  for (const ExperimentSpec& s : specs)
+    for (std::size_t f = 0; f < s.findings.size(); ++f) {
+      const std::string at = "findings[" + std::to_string(f) + "].all";
+      std::vector<std::pair<std::string, const nlohmann::json*>> refs;
+      if (s.findings[f].contains("all")) collect_table_refs(s.findings[f]["all"], at, refs);
+      for (const auto& [path, ref] : refs) {
+        const std::string id = (*ref)["table"].get<std::string>();
+        const auto other = std::find_if(specs.begin(), specs.end(), [&](const ExperimentSpec& o) { return o.id == id; });
+        if (other == specs.end())
+          throw ConfigError(s.path, path + ".table",
+                            "no table '" + id + "' in this run" + (specs.size() == 1 ? " (a sweep runs only its own table)" : ""));
+        if (!ref->contains("row")) continue;
+        const std::string label = (*ref)["row"].get<std::string>();
+        if (std::none_of(other->rows.begin(), other->rows.end(), [&](const SpecRow& r) { return r.label == label; }))
+          throw ConfigError(s.path, path + ".row", "no row labelled '" + label + "' in table '" + id + "'");
+      }
+    }
+}
 
 std::vector<Finding> check_findings(const std::vector<ExperimentSpec>& specs, const TablesById& tables) {
   std::vector<Finding> out;

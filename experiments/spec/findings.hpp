@@ -43,6 +43,11 @@ struct Finding {
 // ConfigError naming the file and JSON path.
 void validate_findings(const nlohmann::json& findings, const ExperimentSpec& spec, const std::string& file);
 
+// The rows the findings of `specs` name in other tables ({"table": id, ...}): each such table
+// must be one of `specs` (the tables of the run: a finding about a table that is not run would
+// only ever say "not run") and hold the label. Throws ConfigError naming the file and finding.
+void check_finding_tables(const std::vector<ExperimentSpec>& specs);
+
 // Every finding of every spec, in spec order, against the tables by id.
 std::vector<Finding> check_findings(const std::vector<ExperimentSpec>& specs, const TablesById& tables);
 

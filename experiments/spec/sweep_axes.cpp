@@ -1,12 +1,16 @@
 #include "experiments/spec/sweep_axes.hpp"
 
 #include <cmath>
+#include <set>
 #include <stdexcept>
+
+#include "core/number_format.hpp"
 
 namespace walker {
 
 std::vector<double> range_values(double from, double to, int steps, bool log) {
   if (steps < 1) throw std::invalid_argument("steps must be >= 1");
+  if (steps == 1 && to != from) throw std::invalid_argument("steps 1 gives only 'from'; a range to another 'to' needs steps >= 2");
   if (log && !(from > 0.0 && to > 0.0)) throw std::invalid_argument("a log range needs from > 0 and to > 0");
   std::vector<double> v;
   for (int i = 0; i < steps; ++i) {
@@ -19,7 +23,19 @@ std::vector<double> range_values(double from, double to, int steps, bool log) {
   return v;
 }
 
-std::vector<SweepRow> expand_sweep(ConfigReader node) {
+namespace {
+
+// The settings a part of a product or zip sets (every row of it).
+std::set<std::string> swept_names(const std::vector<SweepRow>& part) {
+  std::set<std::string> names;
+  for (const SweepRow& r : part)
+    for (const auto& [name, v] : r) names.insert(name);
+  return names;
+}
+
+}  // namespace
+
+std::vector<SweepRow> expand_sweep(ConfigReader node, std::size_t max_rows) {
   const nlohmann::json& j = node.node();
   if (j.size() != 1)
     throw ConfigError(node.file(), node.path(), "a sweep node has exactly one key: a setting name, \"product\" or \"zip\" (got " +
@@ -27,10 +43,21 @@ std::vector<SweepRow> expand_sweep(ConfigReader node) {
   const std::string key = j.begin().key();
   if (key == "product" || key == "zip") {
     std::vector<std::vector<SweepRow>> parts;
-    for (ConfigReader child : node.children(key)) parts.push_back(expand_sweep(child));
+    for (ConfigReader child : node.children(key)) parts.push_back(expand_sweep(child, max_rows));
     if (parts.empty()) node.fail(key, "needs at least one node");
+    std::set<std::string> seen;
+    for (std::size_t i = 0; i < parts.size(); ++i)
+      for (const std::string& name : swept_names(parts[i]))
+        if (!seen.insert(name).second)
+          throw ConfigError(node.file(), node.path_of(key) + "[" + std::to_string(i) + "]",
+                            "'" + name + "' is swept by two nodes of this " + key +
+                                ": each row would run only the last value, under a label naming both");
     std::vector<SweepRow> out;
     if (key == "product") {
+      double rows = 1;  // a double: the product of sizes may overflow any integer
+      for (const auto& part : parts) rows *= static_cast<double>(part.size());
+      if (rows > static_cast<double>(max_rows))
+        node.fail(key, "makes " + significant_text(rows, 15) + " rows, more than the " + std::to_string(max_rows) + " a spec may have");
       out = {SweepRow{}};
       for (const auto& part : parts) {
         std::vector<SweepRow> next;
@@ -57,10 +84,12 @@ std::vector<SweepRow> expand_sweep(ConfigReader node) {
   std::vector<SweepRow> out;
   if (v.is_array()) {
     if (v.empty()) node.fail(key, "an empty list of values");
+    if (v.size() > max_rows)
+      node.fail(key, std::to_string(v.size()) + " values, more than the " + std::to_string(max_rows) + " rows a spec may have");
     node.allow({key});
     for (const auto& x : v) {
       if (!(x.is_number() || x.is_boolean() || x.is_string()))
-        node.fail(key, "values are numbers, booleans or choice names, got " + x.dump());
+        node.fail(key, "values are numbers, booleans or choice names, got " + describe_json_value(x));
       out.push_back({{key, x}});
     }
     return out;
@@ -75,6 +104,8 @@ std::vector<SweepRow> expand_sweep(ConfigReader node) {
   const int steps = range.integer("steps", 2, 1, 100000);
   const bool log = range.boolean("log", false);
   range.finish();
+  if (static_cast<std::size_t>(steps) > max_rows)
+    range.fail("steps", std::to_string(steps) + " values, more than the " + std::to_string(max_rows) + " rows a spec may have");
   std::vector<double> values;
   try {
     values = range_values(from, to, steps, log);

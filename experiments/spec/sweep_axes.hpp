@@ -18,11 +18,15 @@ namespace walker {
 
 using SweepRow = std::vector<std::pair<std::string, nlohmann::json>>;
 
-// Throws ConfigError naming the file and JSON path of a malformed node.
-std::vector<SweepRow> expand_sweep(ConfigReader node);
+// Throws ConfigError naming the file and JSON path of a malformed node, of a setting swept by
+// two nodes of one product or zip (each row would keep only the last value, under a label
+// naming both), or of a node that would make more than max_rows rows (checked from the sizes,
+// before any row is made).
+std::vector<SweepRow> expand_sweep(ConfigReader node, std::size_t max_rows);
 
 // n values from `from` to `to`, evenly spaced, or geometrically when log (needs from, to > 0);
-// the ends are exact. n = 1 gives `from`.
+// the ends are exact. n = 1 gives `from` (and needs to == from: a one-step range to elsewhere
+// says something else than it runs).
 std::vector<double> range_values(double from, double to, int steps, bool log);
 
 }  // namespace walker

@@ -10,6 +10,8 @@
 #include <sstream>
 
 #include "core/config_reader.hpp"
+#include "core/earlier_results.hpp"
+#include "core/output_folder.hpp"
 #include "core/data_paths.hpp"
 #include "core/usage_error.hpp"
 #include "core/output_folder.hpp"
@@ -170,7 +172,7 @@ Study read_study(const std::string& path, const std::vector<std::string>& table_
     }());
   }
   cfg.require("screening");
-  s.screening = expand_sweep(cfg.child("screening"));
+  s.screening = expand_sweep(cfg.child("screening"), kMaxSpecRows);  // models, each a whole run of tables
   ConfigReader refine = cfg.child("refine");
   s.refine_top = static_cast<std::size_t>(refine.integer("top", 2, 1, 100));
   s.refine_rounds = refine.integer("rounds", 1, 1, 20);
@@ -563,8 +565,14 @@ nlohmann::ordered_json run_fidelity_study(const FidelityRequest& r) {
   std::vector<ExperimentSpec> specs = load_specs(resolve_data_path(r.specs_dir), ids);
   const auto gait = load_gait(r.gait_path);
   std::error_code ec;
+  require_out_folder(r.out_dir, "--out");
+  require_output_file_in(r.out_dir, "fidelity.json", "--out");
+  require_out_subfolder(r.out_dir + "/fidelity_work", "--out");
+  // A resumed study continues from its work folder; a new one must not replace a finished one.
+  if (!(r.resume && fs::is_directory(r.out_dir + "/fidelity_work", ec)))
+    require_no_earlier_results({r.out_dir + "/fidelity.json"}, r.force, r.quick, "--out");
   make_out_folder(r.out_dir, "--out");  // as the other commands: its own folder, in an existing parent
-  fs::create_directories(r.out_dir + "/fidelity_work");
+  make_out_subfolder(r.out_dir + "/fidelity_work", "--out");
   StudyRunner runner(r, std::move(study), std::move(specs), thesis, gait);
   ojson body = runner.run();
   RunContext ctx = make_run_context({{"study", body["design"]}, {"quick", r.quick}}, to_json(TrialSetup{}.physics()), 0,

@@ -58,7 +58,13 @@ void read_optimize_config(const std::string& path, OptimizeSettings& s) {
   for (const auto& name : optimize_condition_lists()) {
     const Setting& p = condition_spec(name);
     if (!lists.has(name)) continue;
-    replace_list(s, name, lists.numbers(name, {}, p.min_value, p.max_value));
+    const std::vector<double> values = lists.numbers(name, {}, p.min_value, p.max_value);
+    // An empty list would leave the default condition in place; a repeated value weigh one twice.
+    if (values.empty()) lists.fail(name, "an empty list (leave the key out for the default)");
+    for (std::size_t i = 0; i < values.size(); ++i)
+      if (std::find(values.begin(), values.begin() + static_cast<long>(i), values[i]) != values.begin() + static_cast<long>(i))
+        throw ConfigError(path, lists.path_of(name) + "[" + std::to_string(i) + "]", "the value appears twice");
+    replace_list(s, name, values);
   }
   if (cfg.has("space")) {
     if (cfg.node().at("space").is_array()) {
@@ -91,6 +97,7 @@ void read_optimize_config(const std::string& path, OptimizeSettings& s) {
   s.search_duration_s = cfg.number("search_duration_s", s.search_duration_s, 0.1, 3600);
   s.final_duration_s = cfg.number("final_duration_s", s.final_duration_s, 0.1, 3600);
   s.check_phases = cfg.numbers("check_phases_rad", s.check_phases, -6.2832, 6.2832);
+  if (cfg.has("check_phases_rad") && s.check_phases.empty()) cfg.fail("check_phases_rad", "an empty list");
   s.start_from_base = cfg.boolean("start_from_base", s.start_from_base);
   cfg.finish();
 }
@@ -121,6 +128,11 @@ GainSearchSpec make_gain_search_spec(const OptimizeSettings& s) {
     if (!s.base.in_effect(dim.name))
       throw UsageError("--space: searching " + dim.name + " does nothing: " + why_ineffective(s.base, dim.name));
   require_effective(s.base);
+  try {
+    s.base.check_consistent();
+  } catch (const std::invalid_argument& e) {
+    throw UsageError(std::string("--") + e.what());
+  }
   spec.conditions = condition_product(s.lists);
   spec.search_duration_s = s.search_duration_s;
   spec.final_duration_s = s.final_duration_s;

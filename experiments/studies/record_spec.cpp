@@ -48,6 +48,15 @@ void check_levels(ConfigReader& cfg, const std::string& key, const std::string& 
   }
 }
 
+// The same level twice would climb it twice.
+void require_distinct_levels(ConfigReader& cfg, const std::string& key, const std::vector<double>& levels) {
+  for (std::size_t i = 0; i < levels.size(); ++i)
+    for (std::size_t k = 0; k < i; ++k)
+      if (levels[i] == levels[k])
+        throw ConfigError(cfg.file(), cfg.path_of(key) + "[" + std::to_string(i) + "]",
+                          shortest_text(levels[i]) + " appears twice (also " + key + "[" + std::to_string(k) + "])");
+}
+
 }  // namespace
 
 std::vector<double> level_range(double from, double to, double step) {
@@ -128,15 +137,25 @@ RecordSpec record_spec_from_json(const nlohmann::json& doc, const std::string& f
     cfg.require("levels");
     s.levels = read_levels(cfg, "levels");
     check_levels(cfg, "levels", s.level_name, s.levels);
+    require_distinct_levels(cfg, "levels", s.levels);
     s.quick_levels = cfg.has("quick_levels") ? read_levels(cfg, "quick_levels")
                                              : std::vector<double>(s.levels.begin(), s.levels.begin() + std::min<std::size_t>(2, s.levels.size()));
     check_levels(cfg, "quick_levels", s.level_name, s.quick_levels);
+    // Not a part of the ladder necessarily: a smoke run may start lower (highest_speed's at 1.0,
+    // below its ladder), documented in experiments/README.md.
+    require_distinct_levels(cfg, "quick_levels", s.quick_levels);
   } else {
     for (const char* k : {"levels", "quick_levels"})
       if (cfg.has(k)) cfg.fail(k, "levels need a \"level_setting\" (without one the record is one optimisation)");
   }
   s.lower_is_better = cfg.boolean("lower_is_better", false);
   s.base = read_spec_base(cfg);
+  // Every level sets the level setting: a base value of it would be overridden at every level.
+  if (!s.level_name.empty() && apply_spec_base(TrialSetup{}, s.base, file).is_explicit(s.level_name)) {
+    const Setting& st = *trial_registry()->find(s.level_name);
+    throw ConfigError(file, "base." + st.section + "." + s.level_name,
+                      "does nothing: every level sets " + s.level_name + " (level_setting)");
+  }
   s.reflexes = cfg.string("reflexes", "");
   cfg.require("space");
   s.space = cfg.string("space", "");

@@ -153,11 +153,24 @@ RecordsResult run_records_study(const RecordsRequest& request, const TrialContex
   return result;
 }
 
+std::string records_summary(const nlohmann::ordered_json& table) {
+  std::string out;
+  for (const auto& r : table.value("records", nlohmann::ordered_json::array())) {
+    const auto& v = r["ours"]["value"];
+    const nlohmann::ordered_json thesis = r.value("thesis", nlohmann::ordered_json());
+    const bool has_thesis = thesis.is_object() && thesis.contains("value") && !thesis["value"].is_null();
+    out += r["id"].get<std::string>() + ": ours " + (v.is_null() ? std::string("none") : v.dump()) + " " +
+           r.value("unit", std::string()) + " (thesis " + (has_thesis ? thesis["value"].dump() : std::string("none")) + "), " +
+           std::to_string(r.value("levels", nlohmann::ordered_json::array()).size()) + " levels\n";
+  }
+  return out;
+}
+
 void write_records(const RecordsRequest& request, RecordsResult& result, const TrialContext& ctx,
                    const std::string& out_dir, const std::string& three_js_path) {
   make_out_folder(out_dir, "--out");
   if (!three_js_path.empty()) {
-    std::filesystem::create_directory(out_dir + "/replays");  // inside the output folder, which exists
+    make_out_subfolder(out_dir + "/replays", "--out");  // inside the output folder, which exists
     // The record's final trial, replayed (the kernel is deterministic: the same trial).
     nlohmann::ordered_json& recs = result.table["records"];
     for (std::size_t i = 0; i < request.defs.size(); ++i) {

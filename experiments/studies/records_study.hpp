@@ -29,6 +29,10 @@ struct RecordsResult {
 
 RecordsResult run_records_study(const RecordsRequest& request, const TrialContext& ctx);
 
+// One line per record of a records.json table, "<id>: ours <value> <unit> (thesis <value>), N levels";
+// a record without a thesis value (its spec's "thesis" is optional) says "thesis none".
+std::string records_summary(const nlohmann::ordered_json& table);
+
 // Writes <out_dir>/records.json (out_dir is created; its parent must exist) and, with
 // three_js_path not empty, replays/records_<id>.html of each record's final trial, linked from
 // the table (result.table gains the links).

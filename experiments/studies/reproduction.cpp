@@ -9,6 +9,7 @@
 
 #include "core/config_reader.hpp"
 #include "core/data_paths.hpp"
+#include "core/earlier_results.hpp"
 #include "core/output_rank.hpp"
 #include "core/usage_error.hpp"
 #include "core/output_folder.hpp"
@@ -135,6 +136,43 @@ void require_model_acts(const std::vector<ExperimentSpec>& specs, const TrialSet
                      row_setup(specs.at(0), 0, model).why_idle(name) + " in every row)");
 }
 
+// --fragile_repeats that no table of the run can use (each runs at least that many phases).
+void require_fragile_acts(const std::vector<ExperimentSpec>& specs, const TableRunOptions& run) {
+  if (run.fragile_repeats <= 0) return;
+  int most = 0;
+  for (const ExperimentSpec& s : specs) {
+    if (s.kind != SpecKind::trials) continue;
+    const int repeats = repeats_for(s, run);
+    if (run.fragile_repeats > repeats) return;
+    most = std::max(most, repeats);
+  }
+  throw UsageError("--fragile_repeats " + std::to_string(run.fragile_repeats) + " does nothing: " +
+                   (most == 0 ? std::string("no table of this run has start phases")
+                              : "every table already runs " + std::to_string(most) + " or fewer phases, no fewer than it (--repeats " +
+                                    std::to_string(run.repeats) + "); give more than the repeats"));
+}
+
+// Every file the run writes, checked before the first trial: each absent or a regular file
+// (core/output_folder.hpp), the checkpoint policy, and, unless --force or this is the resume of
+// the run's own checkpoint, none a result of an earlier run.
+void require_outputs(const std::string& out_dir, const std::vector<std::string>& results, const TableRunOptions& run,
+                     bool force, bool figures, bool replays) {
+  for (const std::string& f : results) require_output_file_in(out_dir, f, "--out");
+  const std::string checkpoint = fs::path(run.checkpoint_path).filename().string();
+  require_output_file_in(out_dir, checkpoint, "--out");
+  require_output_file_in(out_dir, checkpoint + ".fragile", "--out");
+  if (figures) require_out_subfolder(out_dir + "/figures", "--out");
+  if (replays) require_out_subfolder(out_dir + "/replays", "--out");
+  check_checkpoint_policy(run.checkpoint_path, run.resume, force);  // an interrupted run: say so first
+  if (!this_process_writes() || run.shard.active()) return;  // a shard writes no table
+  std::error_code ec;
+  const bool resuming = run.resume && fs::exists(run.checkpoint_path, ec) && fs::file_size(run.checkpoint_path, ec) > 0;
+  if (resuming) return;  // the interrupted run passed this check when it started
+  std::vector<std::string> paths;
+  for (const std::string& f : results) paths.push_back(out_dir + "/" + f);
+  require_no_earlier_results(paths, force, run.quick, "--out");
+}
+
 void print_warnings(const TableRunOutput& run) {
   for (const auto& w : run.warnings) std::cerr << "walker: warning: " << w << "\n";
 }
@@ -155,10 +193,13 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   const std::string specs_dir = resolve_data_path(r.specs_dir);
   // Every spec, not just the selected ones: the findings of all of them go into the report.
   const std::vector<ExperimentSpec> all_specs = load_specs(specs_dir, order);
+  for (const ExperimentSpec& s : all_specs) check_thesis_column(s, thesis_doc.at("tables"));
+  check_finding_tables(all_specs);
   std::vector<ExperimentSpec> chosen;
   for (const auto& s : all_specs)
     if (std::find(selected.begin(), selected.end(), s.id) != selected.end()) chosen.push_back(s);
   require_model_acts(chosen, r.run.model);
+  require_fragile_acts(chosen, r.run);
   const auto gait = load_gait(r.gait_path);
 
   require_out_folder(r.out_dir, "--out");
@@ -190,8 +231,10 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
   if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   run.keep_checkpoints = r.keep_checkpoint;
-  check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
   std::set<std::string> replay_ids = replay_table_ids(r.replays, all_specs, thesis_doc.at("tables"));
+  std::vector<std::string> results = {"REPORT.md"};
+  for (const ExperimentSpec& s : chosen) results.push_back(s.id + ".json");
+  require_outputs(r.out_dir, results, run, r.force, r.figures, !replay_ids.empty());
   if (!replay_ids.empty()) {
     try {
       load_three_js(r.three_js_path);  // before the trials, not after them
@@ -223,7 +266,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   out.findings = check_findings(all_specs, all);
   std::vector<std::string> figures;
   if (r.figures) {
-    fs::create_directory(r.out_dir + "/figures");  // inside the output folder, which exists
+    make_out_subfolder(r.out_dir + "/figures", "--out");
     figures = write_report_figures(all, r.out_dir + "/figures");
     for (const auto& f : write_trajectory_figures(gait, run.model, r.out_dir + "/figures", run.quick ? 3.0 : 12.0))
       figures.push_back(f);
@@ -253,12 +296,13 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   nlohmann::json thesis_tables = nlohmann::json::array();
   if (!spec.thesis_table.empty()) {
     const nlohmann::json doc = load_json_file(resolve_data_path(r.tables_path));
-    const std::vector<std::string> ids = thesis_table_ids(doc);
-    if (std::find(ids.begin(), ids.end(), spec.thesis_table) == ids.end())
-      throw ConfigError(r.spec_path, "thesis.table", "'" + spec.thesis_table + "' is not a thesis table");
+    thesis_table_ids(doc);  // the file's shape
     thesis_tables = doc.at("tables");
+    check_thesis_column(spec, thesis_tables);
   }
+  check_finding_tables({spec});
   require_model_acts({spec}, r.run.model);
+  require_fragile_acts({spec}, r.run);
   const auto gait = load_gait(r.gait_path);
   require_out_folder(r.out_dir, "--out");
   TableRunOptions run = r.run;
@@ -266,7 +310,9 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   run.keep_checkpoints = r.keep_checkpoint;
   run.progress_label = spec.id;
-  check_checkpoint_policy(run.checkpoint_path, run.resume, r.force);
+  std::vector<std::string> results = {spec.id + ".json", spec.id + ".md"};
+  if (r.figures) results.push_back(spec.id + ".svg");
+  require_outputs(r.out_dir, results, run, r.force, false, false);
 
   make_out_folder(r.out_dir, "--out");
   BatchOutcome out;

@@ -700,7 +700,7 @@ void write_scaling_laws(const ScalingLawsResult& result, const std::string& out_
   make_out_folder(out_dir, "--out");
   write_result_table(out_dir + "/scaling_laws.json", result.table);
   if (!result.figure_svg.empty()) {
-    std::filesystem::create_directory(out_dir + "/figures");  // inside the output folder, which exists
+    make_out_subfolder(out_dir + "/figures", "--out");  // inside the output folder, which exists
     write_text_atomic(out_dir + "/figures/scaling_laws.svg", result.figure_svg);
   }
 }

@@ -1,11 +1,11 @@
 #include "experiments/studies/shard_merge.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <set>
 
 #include "core/config_reader.hpp"
+#include "core/output_folder.hpp"
 #include "core/usage_error.hpp"
 #include "experiments/studies/run_identity.hpp"
 #include "search/checkpoint.hpp"
@@ -81,7 +81,14 @@ std::vector<std::string> finishing_command(const std::vector<std::string>& shard
   return out;
 }
 
-MergePlan merge_shard_checkpoints(const std::vector<std::string>& paths, const std::string& out_dir) {
+void discard_merge_outputs(const MergePlan& plan) {
+  std::error_code ec;
+  fs::remove(plan.checkpoint, ec);
+  fs::remove(plan.checkpoint + ".fragile", ec);
+  if (plan.created_out) fs::remove(fs::path(plan.checkpoint).parent_path(), ec);  // only when empty again
+}
+
+MergePlan merge_shard_checkpoints(const std::vector<std::string>& paths, const std::string& out_dir, bool force) {
   if (paths.empty()) throw UsageError("no shard checkpoints given (walker merge CHECKPOINTS... --out DIR)");
   std::vector<ShardFile> files;
   for (const auto& p : paths) {
@@ -143,6 +150,7 @@ MergePlan merge_shard_checkpoints(const std::vector<std::string>& paths, const s
   const std::size_t rows = first.header["rows"].get<std::size_t>();
   const std::string hash = first.header.value("spec_hash", std::string());
   std::map<std::size_t, Evaluation> finished;
+  std::map<std::size_t, std::string> lines;  // verbatim, in row order: their checks hold under the same hash
   std::string missing;
   for (int k = 1; k <= first.shard.count; ++k) {
     Shard s{k, first.shard.count};
@@ -160,6 +168,7 @@ MergePlan merge_shard_checkpoints(const std::vector<std::string>& paths, const s
         if (i >= rows || !in_shard(i, s))
           throw ConfigError(it->second->path, "row_index", "trial " + std::to_string(i) + " does not belong to shard " + s.text());
         got.emplace(i, std::move(e));
+        lines.emplace(i, c.lines.at(i));
       }
     }
     for (std::size_t i = static_cast<std::size_t>(k - 1); i < rows; i += static_cast<std::size_t>(first.shard.count))
@@ -173,38 +182,38 @@ MergePlan merge_shard_checkpoints(const std::vector<std::string>& paths, const s
   }
   if (!missing.empty()) throw UsageError("cannot merge: not every trial has run" + missing);
 
-  std::error_code ec;
-  if (!fs::is_directory(out_dir, ec)) {
-    const fs::path parent = fs::path(out_dir).has_parent_path() ? fs::path(out_dir).parent_path() : fs::path(".");
-    if (!fs::is_directory(parent, ec)) throw UsageError("--out: folder '" + parent.string() + "' does not exist");
-    fs::create_directory(out_dir);
-  }
   const std::string name = unsharded_checkpoint_name(fs::path(first.path).filename().string());
   if (name.empty()) throw ConfigError(first.path, "", "not named like a shard's checkpoint (<name>.shard-K-of-N.jsonl)");
   MergePlan plan;
   plan.checkpoint = out_dir + "/" + name;
-  if (fs::exists(plan.checkpoint, ec) && fs::file_size(plan.checkpoint, ec) > 0)
-    throw UsageError("--out: '" + plan.checkpoint + "' exists (a run in progress there?); remove it or merge into another folder");
-  // Lines in row order: the params are taken from the shards verbatim.
-  std::map<std::size_t, std::string> lines;
-  for (const ShardFile& f : files) {
-    std::ifstream in(f.path, std::ios::binary);
-    std::string line;
-    std::getline(in, line);  // header
-    while (std::getline(in, line)) {
-      if (in.eof()) break;  // a truncated last line (no newline): load_checkpoint ignored it too
-      if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
-      const auto j = nlohmann::json::parse(line);
-      lines.emplace(j.at("row_index").get<std::size_t>(), line + "\n");
-    }
+  require_out_folder(out_dir, "--out");
+  std::error_code ec;
+  plan.created_out = !fs::exists(out_dir, ec);
+  if (!plan.created_out) {
+    require_output_file(plan.checkpoint, "--out");
+    require_output_file(plan.checkpoint + ".fragile", "--out");
+    for (const std::string& ck : {plan.checkpoint, plan.checkpoint + ".fragile"})
+      if (fs::exists(ck, ec) && fs::file_size(ck, ec) > 0)
+        throw UsageError("--out: '" + ck + "' exists (a run in progress there?); remove it or merge into another folder");
+    // The finishing run resumes the merged checkpoint, which skips its own check for earlier
+    // results: the merge makes it, on every result file already in the folder.
+    if (!force)
+      for (const fs::directory_entry& e : fs::directory_iterator(out_dir, ec)) {
+        const std::string ext = e.path().extension().string();
+        if (ext == ".json" || ext == ".md")
+          throw UsageError("--out: '" + e.path().string() + "' holds a result of an earlier run, which the merged run would "
+                           "replace; add --force to replace it, or merge into another folder");
+      }
   }
+  make_out_folder(out_dir, "--out");
   nlohmann::json extra = {{"rows", rows}, {"command", command}, {"merged_from", paths}};
-  auto writer = CheckpointWriter::create(plan.checkpoint, hash, first.identity, extra);
-  writer.reset();
-  std::ofstream out(plan.checkpoint, std::ios::binary | std::ios::app);
-  for (const auto& [i, line] : lines) out << line;
-  out.close();
-  if (!out) throw std::runtime_error("cannot write merged checkpoint '" + plan.checkpoint + "'");
+  try {
+    auto writer = CheckpointWriter::create(plan.checkpoint, hash, first.identity, extra);
+    for (const auto& [i, line] : lines) writer->append_line(line);
+  } catch (...) {
+    discard_merge_outputs(plan);
+    throw;
+  }
   plan.command = finishing_command(command, out_dir);
   plan.shards = first.shard.count;
   plan.trials = finished.size();

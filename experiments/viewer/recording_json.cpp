@@ -9,6 +9,7 @@
 #include "core/config_reader.hpp"
 #include "core/support_phase.hpp"
 #include "search/trial_json.hpp"
+#include "sim/trial_setup.hpp"
 
 namespace walker {
 
@@ -173,7 +174,7 @@ class Checker {
     return v;
   }
   long long integer(const nlohmann::json& j, const std::string& path, long long lo, long long hi) const {
-    if (!j.is_number_integer()) fail(path, std::string("expected a whole number, found ") + j.dump());
+    if (!j.is_number_integer()) fail(path, "expected a whole number, found " + describe_json_value(j));
     const long long v = j.get<long long>();
     if (v < lo || v > hi) fail(path, std::to_string(v) + " is outside [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
@@ -270,6 +271,14 @@ void check_recording(const nlohmann::json& doc, const std::string& file) {
   c.only_keys(doc, "", {"format", "version", "about", "context", "setup", "result", "geometry", "frames", "events"});
   c.object(c.member(doc, "", "context"), "context");
   c.object(c.member(doc, "", "setup"), "setup");
+  // The setup reads as a setup of this workbench, strictly (a speed of 99 is no trial of it).
+  {
+    ConfigReader whole(nlohmann::json{{"setup", doc["setup"]}}, file);
+    ConfigReader setup = whole.child("setup");
+    TrialSetup t;
+    t.read(setup);
+    setup.finish();
+  }
 
   const nlohmann::json& result = c.member(doc, "", "result");
   c.string(c.member(result, "result", "status"), "result.status", {"walking", "fell", "diverged"});
@@ -284,6 +293,8 @@ void check_recording(const nlohmann::json& doc, const std::string& file) {
   c.vector3(c.member(ground, "geometry.ground", "point_m"), "geometry.ground.point_m");
   c.vector3(c.member(ground, "geometry.ground", "normal"), "geometry.ground.normal");
   c.number(c.member(ground, "geometry.ground", "slope_deg"), "geometry.ground.slope_deg");
+  if (c.number(c.member(g, "geometry", "total_mass_kg"), "geometry.total_mass_kg") <= 0)
+    c.fail("geometry.total_mass_kg", "a mass must be positive");
   const nlohmann::json& dofs = c.array(c.member(g, "geometry", "dofs"), "geometry.dofs");
   if (dofs.size() != static_cast<size_t>(kDofCount))
     c.fail("geometry.dofs", "expected " + std::to_string(kDofCount) + " names, found " + std::to_string(dofs.size()));
@@ -294,6 +305,7 @@ void check_recording(const nlohmann::json& doc, const std::string& file) {
   for (size_t b = 0; b < bodies.size(); ++b) {
     const std::string bp = at("geometry.bodies", b);
     c.string(c.member(bodies[b], bp, "name"), bp + ".name");
+    if (c.number(c.member(bodies[b], bp, "mass_kg"), bp + ".mass_kg") <= 0) c.fail(bp + ".mass_kg", "a mass must be positive");
     const nlohmann::json& shapes = c.array(c.member(bodies[b], bp, "shapes"), bp + ".shapes");
     for (size_t s = 0; s < shapes.size(); ++s) {
       const std::string sp = at(bp + ".shapes", s);
@@ -355,7 +367,7 @@ void check_recording(const nlohmann::json& doc, const std::string& file) {
     for (size_t i = 0; i < data.size(); ++i) {
       const nlohmann::json& v = data[i];
       if (v.is_null() && std::string(col.name) != "t_s") continue;  // not finite when recorded
-      if (!v.is_number_integer()) c.fail(at(cp + ".data", i), "expected a whole number (fixed point), found " + v.dump());
+      if (!v.is_number_integer()) c.fail(at(cp + ".data", i), "expected a whole number (fixed point), found " + describe_json_value(v));
     }
     if (std::string(col.name) == "t_s") {
       for (size_t i = 1; i < data.size(); ++i)
@@ -388,11 +400,23 @@ void check_recording(const nlohmann::json& doc, const std::string& file) {
     for (size_t k = 0; k < touching[i].size(); ++k) c.integer(touching[i][k], at(at("frames.bodies_touching.data", i), k), 0, n_bodies - 1);
   }
 
-  // Events.
+  // Events: inside the recorded span (a diverged trial records no frame at its end, so up to
+  // one record interval after the last frame), in time order.
+  const nlohmann::json& t_data = frames["t_s"]["data"];
+  const double t_scale = frames["t_s"]["scale"].get<double>(), record_dt_s = frames["record_dt_s"].get<double>();
+  const double t_first_s = t_data.front().get<double>() * t_scale, t_last_s = t_data.back().get<double>() * t_scale;
   const nlohmann::json& events = c.array(c.member(doc, "", "events"), "events");
+  double previous_s = -1e300;
   for (size_t i = 0; i < events.size(); ++i) {
     const std::string ep = at("events", i);
-    c.number(c.member(events[i], ep, "t_s"), ep + ".t_s");
+    const double t_s = c.number(c.member(events[i], ep, "t_s"), ep + ".t_s");
+    if (t_s < t_first_s - record_dt_s - 1e-3 || t_s > t_last_s + record_dt_s + 1e-3) {
+      std::ostringstream m;
+      m << "t = " << t_s << " s is outside the recorded frames (" << t_first_s << " to " << t_last_s << " s)";
+      c.fail(ep + ".t_s", m.str());
+    }
+    if (t_s < previous_s) c.fail(ep + ".t_s", "events must be in time order");
+    previous_s = t_s;
     const std::string kind = c.string(c.member(events[i], ep, "kind"), ep + ".kind", {"landed", "lifted", "fell", "diverged"});
     if (kind == "landed" || kind == "lifted") c.string(c.member(events[i], ep, "foot"), ep + ".foot", {"left", "right"});
     if (kind == "fell" || kind == "diverged") c.string(c.member(events[i], ep, "cause"), ep + ".cause");

@@ -115,6 +115,21 @@ TEST(Trial, WebotsProfileStepsOncePerControlStep) {
   EXPECT_EQ(r.physics_steps, 80);  // 2 s of 25 ms steps
 }
 
+// The constraints between settings, checked where the settings are read (issue 23: off >= on ran
+// every trial into an error row).
+TEST(Trial, SettingsThatContradictEachOtherAreRefusedNamingBoth) {
+  try {
+    setup({{"support_on_fraction", "0.1"}, {"support_off_fraction", "0.5"}}).check_consistent();
+    ADD_FAILURE() << "accepted";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_STREQ(e.what(), "support_off_fraction: 0.5 must be below support_on_fraction (0.1)");
+  }
+  EXPECT_THROW(setup({{"support_on_fraction", "0.2"}, {"support_off_fraction", "0.2"}}).check_consistent(), std::invalid_argument);
+  EXPECT_THROW(setup({{"control_dt_s", "0.012"}}).check_consistent(), std::invalid_argument);
+  EXPECT_NO_THROW(setup({{"support_on_fraction", "0.2"}, {"support_off_fraction", "0.1"}}).check_consistent());
+  EXPECT_NO_THROW(TrialSetup{}.check_consistent());
+}
+
 TEST(Trial, ControlStepMustBeAWholeMultipleOfThePhysicsStep) {
   EXPECT_THROW(setup({{"control_dt_s", "0.012"}}).steps_per_control(), std::invalid_argument);
   EXPECT_THROW(run_trial(hoap2_model(), gait(), setup({{"control_dt_s", "0.012"}})), std::invalid_argument);

@@ -1,20 +1,17 @@
 // A battery of bad inputs, as a hostile user would type them: CLI options, config files, specs,
-// gait files, checkpoints and output paths. Each case runs the real walker binary in a folder
-// of its own and must
-//   - exit 2 (a usage or config error, never 0, 1 or a crash),
-//   - name the culprit (the option, the key or the path) in its message,
-//   - write nothing: the folder, which is also the working folder of the run, holds exactly what
-//     the case put there before (no new file, no changed file, no empty output folder).
-// {d} in a case stands for its folder, {src} for the checkout, {ref} for the reference folder.
+// gait files, checkpoints, recordings, output paths and corrupt earlier tables in --out. The
+// rule each case must keep (exit 2, the culprit named, nothing written) and the helpers are in
+// bad_input_battery.hpp; what may be at an output path is test_bad_output_paths.cpp.
 #include <gtest/gtest.h>
 
+#include "tests/experiments/cli/bad_input_battery.hpp"
 #include "tests/experiments/walker_process.hpp"
 
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
 #include <filesystem>
-#include <fstream>
-#include <functional>
-#include <map>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -24,102 +21,47 @@ namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::ordered_json;
-using walker::testing::run_walker;
+using namespace walker::testing;
 
 const std::string kSource = WALKER_SOURCE_DIR;
+const std::string kStandRun = stand_run();
 
-struct BadInput {
-  std::string name;    // the test's name
-  std::string args;    // the walker command line
-  std::string needle;  // what the message must name
-  std::function<void(const fs::path& dir)> prepare = {};  // files the case needs, made before the snapshot
-};
-
-// gtest prints a case by this (instead of its bytes).
-void PrintTo(const BadInput& b, std::ostream* os) { *os << "walker " << b.args; }
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void put(const fs::path& p, const std::string& text) {
-  fs::create_directories(p.parent_path());
-  std::ofstream(p, std::ios::binary) << text;
-}
-
-std::string replace_all(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
-  return s;
-}
-
-// Every file and folder under dir with its content: the "nothing was written" check.
-std::map<std::string, std::string> snapshot(const fs::path& dir) {
-  std::map<std::string, std::string> files;
-  for (const auto& e : fs::recursive_directory_iterator(dir)) {
-    const std::string rel = fs::relative(e.path(), dir).string();
-    files[rel] = e.is_directory() ? std::string("<folder>") : slurp(e.path());
-  }
-  return files;
-}
-
-ordered_json committed(const std::string& relative) { return ordered_json::parse(slurp(kSource + "/" + relative)); }
-
-// A file made from a committed JSON file with one change.
-std::function<void(const fs::path&)> edited(const std::string& from, const std::string& to,
-                                            const std::function<void(ordered_json&)>& edit) {
+// A recording of a short trial in {d}/rec.json, then `edit` applied to it.
+std::function<void(const fs::path&)> recording_edited(const std::function<void(ordered_json&)>& edit) {
   return [=](const fs::path& d) {
-    ordered_json j = committed(from);
+    run_for_case("run --duration_s 0.3 --record {d}/rec.json", d);
+    ordered_json j = ordered_json::parse(file_text(d / "rec.json"));
     edit(j);
-    put(d / to, j.dump(2));
+    put(d / "rec.json", j.dump());
   };
 }
 
-std::function<void(const fs::path&)> text_file(const std::string& name, const std::string& text) {
-  return [=](const fs::path& d) { put(d / name, text); };
+// A spec of one's own in {d}/spec.json: the ankle reflex on, `sweep` its rows.
+std::function<void(const fs::path&)> ankle_spec(const std::string& sweep, const std::string& id = "mine") {
+  return text_file("spec.json", R"({"id": ")" + id + R"(", "base": {"condition": {"duration_s": 1}, "reflexes": {"ankle": true}},
+                                   "sweep": )" + sweep + "}");
 }
 
-std::function<void(const fs::path&)> gait_edited(const std::function<void(ordered_json&)>& edit) {
-  return edited("core/data/hoap2_gait.json", "gait.json", edit);
+// The committed lowest_gravity record spec, changed, as the only spec in {d}/recs.
+std::function<void(const fs::path&)> record_spec_edited(const std::function<void(ordered_json&)>& edit) {
+  return edited("experiments/data/records/lowest_gravity.json", "recs/lowest_gravity.json", edit);
 }
 
-std::function<void(const fs::path&)> spec_edited(const std::function<void(ordered_json&)>& edit) {
-  return edited("experiments/data/specs/turning.json", "spec.json", [=](ordered_json& j) {
-    j["id"] = "mine";
-    j.erase("findings");
-    edit(j);
-  });
+// The two shards of the stand table in {d}/s (one trial each).
+void stand_shards(const fs::path& d) {
+  for (const char* k : {"1/2", "2/2"}) run_for_case(std::string(kStandRun).replace(kStandRun.find("{d}/out"), 7, "{d}/s") + " --shard " + k, d);
 }
+const std::string kStandShards = "{d}/s/reproduce.checkpoint.shard-1-of-2.jsonl {d}/s/reproduce.checkpoint.shard-2-of-2.jsonl";
 
-// A finished quick run of the stand table with its checkpoint kept in {d}/out, then `edit`
-// applied to the checkpoint's text: the start of a --resume case. One thread, so that the
-// checkpoint's records are in row order (with two, row 1 can finish first: seen in CI).
-const char* kStandRun =
-    "reproduce --quick --only static_foot_force_sum --replays none --no_figures --threads 1 --out {d}/out";
-std::function<void(const fs::path&)> checkpoint_edited(const std::function<std::string(std::string)>& edit) {
-  return [=](const fs::path& d) {
-    const auto o = run_walker(replace_all(kStandRun, "{d}", d.string()) + " --keep_checkpoint");
-    if (o.code != 0) throw std::runtime_error("the stand run failed: " + o.output);
-    const fs::path ck = d / "out" / "reproduce.checkpoint.jsonl";
-    put(ck, edit(slurp(ck)));
-  };
-}
-
-// The second line of a checkpoint (its first record), changed by replacing `from` with `to`.
-std::function<std::string(std::string)> in_first_record(const std::string& from, const std::string& to) {
-  return [=](std::string text) {
-    const std::size_t begin = text.find('\n') + 1, at = text.find(from, begin);
-    if (at == std::string::npos || at > text.find('\n', begin)) throw std::runtime_error("no '" + from + "' in record 1");
-    return text.replace(at, from.size(), to);
-  };
+// A copy of a committed full result in {d}/out.
+std::function<void(const fs::path&)> committed_result(const std::string& name) {
+  return [=](const fs::path& d) { put(d / "out" / name, file_text(kSource + "/results/" + name)); };
 }
 
 std::vector<BadInput> cases() {
   const std::string spec = "sweep {d}/spec.json --quick --out {d}/out";
   const std::string run = "run --duration_s 0.1";
-  const std::string resume = std::string(kStandRun) + " --resume";
+  const std::string resume = kStandRun + " --resume";
   std::vector<BadInput> c = {
       // --- command-line options
       {"UnknownCommand", "fly", "'fly'"},
@@ -226,7 +168,7 @@ std::vector<BadInput> cases() {
       {"SpecUnknownThesisTable", spec, "thesis.table", spec_edited([](ordered_json& j) { j["thesis"]["table"] = "nosuch"; })},
       {"ListReportsABrokenSpec", "reproduce --list --specs {d}/specs", "turning.json",
        [](const fs::path& d) {
-         for (const auto& e : fs::directory_iterator(kSource + "/experiments/data/specs")) put(d / "specs" / e.path().filename(), slurp(e.path()));
+         for (const auto& e : fs::directory_iterator(kSource + "/experiments/data/specs")) put(d / "specs" / e.path().filename(), file_text(e.path()));
          put(d / "specs" / "turning.json", "{\"id\": \"turning\",");
        }},
       // --- gait files
@@ -255,12 +197,192 @@ std::vector<BadInput> cases() {
        })},
       {"CheckpointNeedsResumeOrForce", kStandRun, "--resume", checkpoint_edited([](std::string t) { return t; })},
       // --- earlier tables beside the run in --out
-      {"NeighbourTableNotJson", std::string(kStandRun), "{d}/out/turning.json", text_file("out/turning.json", "[1, 2")},
-      {"NeighbourTableWrongShape", std::string(kStandRun), "{d}/out/turning.json",
+      {"NeighbourTableNotJson", kStandRun, "{d}/out/turning.json", text_file("out/turning.json", "[1, 2")},
+      {"NeighbourTableWrongShape", kStandRun, "{d}/out/turning.json",
        text_file("out/turning.json", R"({"context": {}, "id": "turning", "rows": [{"compare": 1, "label": "x"}]})")},
-      {"NeighbourTableWrongTypes", std::string(kStandRun), "{d}/out/turning.json",
+      {"NeighbourTableWrongTypes", kStandRun, "{d}/out/turning.json",
        text_file("out/turning.json", R"({"context": {}, "id": "turning", "section": "4.2", "agreement": {"walks_on_agreement_share": "all"},
                  "assumptions": [], "rows": [{"row": 0, "label": "x", "values": {}, "compare": {"thesis": 1, "ours": 2}}]})")},
+
+      // === issue 23 ===
+      // 2. outputs that would overwrite inputs or each other
+      {"ViewOutIsTheRecording", "view {d}/rec.json --out {d}/rec.json", "is also the recording",
+       recording_edited([](ordered_json&) {})},
+      {"RunRecordIsTheView", run + " --record {d}/x.html --view {d}/x.html", "--record and --view name the same file"},
+      {"RunRecordIsTheConfig", "run --config {d}/c.json --record {d}/c.json", "is also --config",
+       text_file("c.json", R"({"condition": {"duration_s": 0.1}})")},
+      {"RunRecordIsTheGait", run + " --gait {d}/gait.json --record {d}/gait.json", "is also --gait",
+       edited("core/data/hoap2_gait.json", "gait.json", [](ordered_json&) {})},
+      {"OptimizeOutIsTheConfig", "optimize --config {d}/c.json --out {d}/c.json", "is also --config",
+       text_file("c.json", R"({"budget": 1, "reflexes": {"ankle": true}, "space": "B_ankle:0:1"})")},
+      {"OptimizeReplayIsTheOut", "optimize --budget 1 --ankle --space B_ankle:0:1 --out {d}/o.html --replay {d}/o.html",
+       "--out and --replay name the same file"},
+      // 3. results overwritten silently
+      {"QuickOverAFullTable", "reproduce --quick --only turning --replays none --no_figures --out {d}/out",
+       "{d}/out/turning.json' holds a full run's result", committed_result("turning.json")},
+      {"FinishedOutNeedsForce", kStandRun, "{d}/out/REPORT.md' holds the result of an earlier run",
+       [](const fs::path& d) { run_for_case(kStandRun, d); }},
+      {"SweepOverAnEarlierTable", spec, "{d}/out/mine.json' holds the result of an earlier run",
+       all_of({spec_edited([](ordered_json&) {}), text_file("out/mine.json", "{}")})},
+      {"SweepQuickOverAFullTable", "sweep {d}/spec.json --quick --out {d}/out", "{d}/out/turning.json' holds a full run's result",
+       all_of({edited("experiments/data/specs/turning.json", "spec.json", [](ordered_json& j) { j.erase("findings"); }),
+               committed_result("turning.json")})},
+      {"RecordsQuickOverFull", "records --quick --out {d}/out", "{d}/out/records.json' holds a full run's result",
+       committed_result("records.json")},
+      {"ScalingLawsQuickOverFull", "scaling-laws --quick --out {d}/out", "{d}/out/scaling_laws.json' holds a full run's result",
+       committed_result("scaling_laws.json")},
+      {"FidelityQuickOverFull", "fidelity --quick --out {d}/out", "{d}/out/fidelity.json' holds a full run's result",
+       committed_result("fidelity.json")},
+      {"SpecIdIsReport", spec, "'REPORT' is reserved", spec_edited([](ordered_json& j) { j["id"] = "REPORT"; })},
+      {"SpecIdIsReportInLowerCase", spec, "'report' is reserved", spec_edited([](ordered_json& j) { j["id"] = "report"; })},
+      {"SpecIdIsRecords", spec, "'records' is reserved", spec_edited([](ordered_json& j) { j["id"] = "records"; })},
+      {"SpecIdIsReproduce", spec, "'reproduce' is reserved", spec_edited([](ordered_json& j) { j["id"] = "reproduce"; })},
+      // 4. nesting deeper than the stated limit, in every reader
+      {"SweepDeeplyNestedSpec", spec, "{d}/spec.json: rows", text_file("spec.json", deep_json(100000, R"({"id": "x", "rows": )", "}"))},
+      {"RunDeeplyNestedConfig", "run --config {d}/c.json", "nested deeper than 64",
+       text_file("c.json", deep_json(100000, R"({"gains": {"B_ankle": )", "}}"))},
+      {"OptimizeDeeplyNestedConfig", "optimize --config {d}/c.json --out {d}/o.json", "{d}/c.json",
+       text_file("c.json", deep_json(100000, R"({"budget": )", "}"))},
+      {"RecordSpecDeeplyNested", "records --quick --records {d}/recs --out {d}/out", "{d}/recs/x.json",
+       text_file("recs/x.json", deep_json(100000, R"({"id": "x", "space": )", "}"))},
+      {"ViewDeeplyNestedRecording", "view {d}/rec.json --out {d}/v.html", "{d}/rec.json",
+       text_file("rec.json", deep_json(100000, R"({"format": )", "}"))},
+      {"CheckpointDeeplyNestedRecord", resume, "line 2",
+       checkpoint_edited(in_first_record("\"params\":{", "\"params\":{\"deep\":" + deep_json(100000) + ","))},
+      {"NeighbourTableDeeplyNested", kStandRun, "{d}/out/turning.json", text_file("out/turning.json", deep_json(100000))},
+      {"SpecRowValueDeeplyNested", spec, "rows[0]",
+       spec_edited([](ordered_json& j) { j["rows"][0]["alpha_plus_beta_rad"] = ordered_json::parse(deep_json(60)); })},
+      // 6. constraints between settings, checked with the settings
+      {"RunSupportFractionsCross", run + " --support_on_fraction 0.1 --support_off_fraction 0.5",
+       "support_off_fraction: 0.5 must be below support_on_fraction (0.1)"},
+      {"ReproduceSupportFractionsCross", "reproduce --quick --support_off_fraction 0.5 --support_on_fraction 0.1 --out {d}/out",
+       "support_off_fraction: 0.5 must be below support_on_fraction (0.1)"},
+      {"OptimizeSupportFractionsCross",
+       "optimize --ankle --space B_ankle:0:1 --support_off_fraction 0.5 --support_on_fraction 0.1 --out {d}/o.json",
+       "support_off_fraction: 0.5 must be below support_on_fraction (0.1)"},
+      {"ConfigSupportFractionsCross", "run --config {d}/c.json", "support_off_fraction: 0.5 must be below support_on_fraction (0.1)",
+       text_file("c.json", R"({"controller": {"support_on_fraction": 0.1, "support_off_fraction": 0.5}})")},
+      {"SpecRowSupportFractionsCross", spec, "rows[0]: support_off_fraction: 0.5 must be below support_on_fraction",
+       spec_edited([](ordered_json& j) {
+         j["rows"][0]["support_on_fraction"] = 0.1;
+         j["rows"][0]["support_off_fraction"] = 0.5;
+       })},
+      {"SpecBaseSupportFractionsCross", spec, "support_off_fraction: 0.5 must be below support_on_fraction",
+       spec_edited([](ordered_json& j) { j["base"]["controller"] = {{"support_on_fraction", 0.1}, {"support_off_fraction", 0.5}}; })},
+      {"SpecProductOfTwoLongRanges", spec, "sweep.product: makes 25000000 rows, more than the 10000",
+       ankle_spec(R"({"product": [{"B_ankle": {"from": 0, "to": 1, "steps": 5000}}, {"speed": {"from": 1, "to": 2, "steps": 5000}}]})")},
+      {"SpecRangeLongerThanTheRowLimit", spec, "100000 values, more than the 10000",
+       ankle_spec(R"({"B_ankle": {"from": 0, "to": 1, "steps": 100000}})")},
+      // 7. specs that would mean something else than they say
+      {"SpecSameSettingSweptTwiceInAProduct", spec, "'B_ankle' is swept by two nodes of this product",
+       ankle_spec(R"({"product": [{"B_ankle": [0.1, 0.2]}, {"B_ankle": [0.3, 0.4]}]})")},
+      {"SpecSameSettingSweptTwiceInAZip", spec, "sweep.zip[1]: 'B_ankle' is swept by two nodes of this zip",
+       ankle_spec(R"({"zip": [{"B_ankle": [0.1, 0.2]}, {"B_ankle": [0.3, 0.4]}]})")},
+      {"SpecThesisKeyNotInTheTable", spec, "thesis.key", spec_edited([](ordered_json& j) { j["thesis"]["key"] = "nokey"; })},
+      {"SpecRowsUnlikeTheThesisTable", spec, "thesis table 'turning' has 4 rows, this spec 3",
+       spec_edited([](ordered_json& j) { j["rows"].erase(j["rows"].size() - 1); })},
+      {"SpecSweepMatchedToAThesisTable", spec, "has 4 rows, this spec 40",
+       spec_edited([](ordered_json& j) {
+         j.erase("rows");
+         j["sweep"] = {{"alpha_plus_beta_rad", {{"from", 0.0}, {"to", 0.3}, {"steps", 40}}}};
+       })},
+      // 8. checkpoints that are not what this run wrote
+      {"CheckpointEditedResult", resume, "line 2: the record fails its integrity check",
+       checkpoint_edited(in_first_record("\"sum_force_N\":", "\"sum_force_N\":1"))},
+      {"CheckpointEditedStatus", resume, "line 2: the record fails its integrity check",
+       checkpoint_edited(in_first_record("\"status\":\"standing\"", "\"status\":\"diverged\""))},
+      {"CheckpointHeaderClaimsMoreRows", resume, "the header claims 999 rows, this run has 2",
+       checkpoint_edited([](std::string t) { return replace_all(t, "\"rows\":2,", "\"rows\":999,"); })},
+      {"CheckpointHeaderEdited", resume, "line 1: the header fails its integrity check",
+       checkpoint_edited([](std::string t) { return replace_all(t, "\"command\":[\"reproduce\"", "\"command\":[\"sweep\""); })},
+      {"CheckpointRecordWithoutCheck", resume, "line 2: the record has no integrity check",
+       checkpoint_edited([](std::string t) {
+         const std::size_t line2 = t.find('\n') + 1, at = t.find(",\"check\":\"", line2);
+         return t.erase(at, 27);  // ,"check":"<16 hex digits>"
+       })},
+      {"CheckpointLineOfAnotherRun", resume, "line 2: the record fails its integrity check",
+       [](const fs::path& d) {
+         // The same row of the same table, run under another physics: a foreign line.
+         run_for_case(replace_all(kStandRun, "{d}/out", "{d}/other") + " --physics webots --keep_checkpoint", d);
+         const std::string other = file_text(d / "other" / "reproduce.checkpoint.jsonl");
+         fs::remove_all(d / "other");
+         checkpoint_edited([&](std::string t) {
+           const std::size_t a = t.find('\n') + 1, b = t.find('\n', a) + 1;
+           const std::size_t oa = other.find('\n') + 1, ob = other.find('\n', oa) + 1;
+           return t.replace(a, b - a, other.substr(oa, ob - oa));
+         })(d);
+       }},
+      // 9. merge
+      {"MergeOutIsAFile", "merge " + kStandShards + " --out {d}/file", "--out: '{d}/file' exists and is not a folder",
+       all_of({stand_shards, text_file("file", "x")})},
+      {"MergeIntoAFolderWithResults", "merge " + kStandShards + " --out {d}/m", "{d}/m/turning.json' holds a result",
+       all_of({stand_shards, text_file("m/turning.json", "{}")})},
+      {"MergeWhoseFinishingRunFailsLeavesNothing", "merge {d}/s/mine.checkpoint.shard-1-of-2.jsonl {d}/s/mine.checkpoint.shard-2-of-2.jsonl --out {d}/m",
+       "checkpoint made by a different run",
+       [](const fs::path& d) {
+         // Shards of a sweep, then its spec changed: the finishing run refuses the merged checkpoint.
+         spec_edited([](ordered_json& j) { j["quick_duration_s"] = 0.5; })(d);
+         for (const char* k : {"1/2", "2/2"}) run_for_case(std::string("sweep {d}/spec.json --quick --out {d}/s --shard ") + k, d);
+         spec_edited([](ordered_json& j) { j["quick_duration_s"] = 0.6; })(d);
+       }},
+      // 10. silent acceptances
+      {"FindingOfATableNotRun", spec, "findings[0].all[0].walks_on[0].table: no table 'nosuch' in this run",
+       spec_edited([](ordered_json& j) {
+         j["findings"] = ordered_json::parse(R"([{"id": "f", "claim": "c", "all": [{"walks_on": [{"table": "nosuch", "row": "x"}]}]}])");
+       })},
+      {"StandSpecWithAGainRow", "sweep {d}/spec.json --quick --out {d}/out", "does nothing: a stand spec reads only",
+       edited("experiments/data/specs/static_foot_force_sum.json", "spec.json", [](ordered_json& j) {
+         j["rows"][0]["ankle"] = true;
+         j["rows"][0]["B_ankle"] = 0.1;
+       })},
+      {"BestFrequencySpecWithASpeedRow", "sweep {d}/spec.json --quick --out {d}/out", "rows[0].speed: does nothing",
+       edited("experiments/data/specs/reduced_gravity.json", "spec.json", [](ordered_json& j) { j["rows"][0]["speed"] = 1.2; })},
+      {"PoseInATrialsRow", spec, "rows[0].pose", spec_edited([](ordered_json& j) { j["rows"][0]["pose"] = {{"torso", 0.1}}; })},
+      {"FragileRepeatsNotAboveRepeats", "reproduce --quick --only turning --repeats 4 --fragile_repeats 2 --out {d}/out",
+       "--fragile_repeats 2 does nothing"},
+      {"RecordHzWithoutRecord", run + " --record_hz 10", "--record_hz does nothing without --record or --view"},
+      {"RecordEmptyPath", run + " --record \"\"", "--record: an empty value"},
+      {"ViewEmptyPath", run + " --view \"\"", "--view: an empty value"},
+      {"OptimizeCheckPhasesEmpty", "optimize --check_phases_rad \"\" --out {d}/o.json", "--check_phases_rad: an empty value"},
+      {"OptimizeConfigEmptySpeedList", "optimize --config {d}/c.json --out {d}/o.json", "conditions.speed: an empty list",
+       text_file("c.json", R"({"conditions": {"speed": []}})")},
+      {"OptimizeConfigSpeedTwice", "optimize --config {d}/c.json --out {d}/o.json", "conditions.speed[1]: the value appears twice",
+       text_file("c.json", R"({"conditions": {"speed": [1.1, 1.1]}})")},
+      {"OptimizeSpeedTwice", "optimize --speed 1.1,1.1 --out {d}/o.json", "--speed: '1.1' given twice"},
+      {"RecordsCheckPhasesTwice", "records --quick --check_phases_rad 0.5,0.5 --out {d}/out", "--check_phases_rad: '0.5' given twice"},
+      {"RecordSpecDuplicateLevels", "records --quick --records {d}/recs --out {d}/out", "levels[2]: 7 appears twice",
+       record_spec_edited([](ordered_json& j) { j["levels"] = {9.81, 7.0, 7.0}; })},
+      {"RecordSpecDuplicateQuickLevels", "records --quick --records {d}/recs --out {d}/out", "quick_levels[1]: 9.81 appears twice",
+       record_spec_edited([](ordered_json& j) { j["quick_levels"] = {9.81, 9.81}; })},
+      {"RecordSpecDuplicateLevelsInARange", "records --quick --records {d}/recs --out {d}/out", "levels[1]",
+       record_spec_edited([](ordered_json& j) { j["levels"] = {{"from", 9.81}, {"to", 9.8100001}, {"step", 0.00000001}}; })},
+      {"RecordSpecBaseSetsTheLevelSetting", "records --quick --records {d}/recs --out {d}/out",
+       "base.condition.gravity_mps2: does nothing: every level sets gravity_mps2",
+       record_spec_edited([](ordered_json& j) { j["base"]["condition"] = {{"gravity_mps2", 5.0}}; })},
+      {"SpecTwoRowsRunTheSameTrials", spec, "rows[1]: row 'B_ankle=-0' runs the same trials as rows[0]", ankle_spec(R"({"B_ankle": [0, -0.0]})")},
+      {"SpecOneStepRangeToElsewhere", spec, "steps 1 gives only 'from'",
+       ankle_spec(R"({"B_ankle": {"from": 0.1, "to": 0.5, "steps": 1}})")},
+      {"SpecIdStartsWithADot", spec, "id", ankle_spec(R"({"B_ankle": [0.1]})", ".hidden")},
+      {"HexFloatOption", run + " --speed 0x1.2p0", "--speed: '0x1.2p0' is not a finite decimal number"},
+      {"HexFloatInAList", "optimize --speed 0x1.2p0 --out {d}/o.json", "--speed: '0x1.2p0' is not a finite decimal number"},
+      {"HexFloatInASpace", "optimize --space B_ankle:0x0p0:1 --ankle --out {d}/o.json", "lower bound '0x0p0'"},
+      {"NumberWithLeadingSpace", run + " --speed \" 1.1\"", "--speed: ' 1.1' is not a finite decimal number"},
+      {"SpecLabelWithANewline", spec, "rows[0].label", spec_edited([](ordered_json& j) { j["rows"][0]["label"] = "a\nb"; })},
+      {"SpecLabelWithAPipe", spec, "rows[0].label", spec_edited([](ordered_json& j) { j["rows"][0]["label"] = "a | b"; })},
+      {"SpecTitleWithAPipe", spec, "title", spec_edited([](ordered_json& j) { j["title"] = "a | b"; })},
+      {"ViewNegativeMass", "view {d}/rec.json --out {d}/v.html", "geometry.bodies[0].mass_kg: a mass must be positive",
+       recording_edited([](ordered_json& j) { j["geometry"]["bodies"][0]["mass_kg"] = -1.0; })},
+      {"ViewNegativeTotalMass", "view {d}/rec.json --out {d}/v.html", "geometry.total_mass_kg",
+       recording_edited([](ordered_json& j) { j["geometry"]["total_mass_kg"] = -5.0; })},
+      {"ViewSpeed99", "view {d}/rec.json --out {d}/v.html", "setup.condition.speed",
+       recording_edited([](ordered_json& j) { j["setup"]["condition"]["speed"] = 99; })},
+      {"ViewUnknownSetupKey", "view {d}/rec.json --out {d}/v.html", "setup.gains.B_kneee",
+       recording_edited([](ordered_json& j) { j["setup"]["gains"] = {{"B_kneee", 1}}; })},
+      {"ViewEventLongAfterTheEnd", "view {d}/rec.json --out {d}/v.html", "events[0].t_s: t = 1e+09 s is outside the recorded frames",
+       recording_edited([](ordered_json& j) {
+         const ordered_json late = {{"t_s", 1e9}, {"kind", "landed"}, {"foot", "left"}};
+         j["events"].insert(j["events"].begin(), late);
+       })},
   };
   return c;
 }
@@ -269,35 +391,35 @@ class BadInputs : public ::testing::TestWithParam<BadInput> {};
 
 TEST_P(BadInputs, ExitTwoNameTheCulpritWriteNothing) {
   const BadInput& b = GetParam();
-  const fs::path dir = walker::testing::fresh_dir("bad_" + b.name);
+  const fs::path dir = fresh_dir("bad_" + b.name);
   if (b.prepare) b.prepare(dir);
-  const auto before = snapshot(dir);
-  auto fill = [&](const std::string& s) {
-    return replace_all(replace_all(replace_all(s, "{d}", dir.string()), "{src}", kSource), "{ref}", WALKER_REFERENCE_DIR);
-  };
-  // Run inside {d}: an output that a default relative path (results/, sweeps/, optimize.json)
-  // would put in the working folder is caught by the snapshot too.
-  const fs::path cwd = fs::current_path();
-  fs::current_path(dir);
-  const auto o = run_walker(fill(b.args));
-  fs::current_path(cwd);
-  EXPECT_EQ(o.code, 2) << fill(b.args) << "\n" << o.output;
-  EXPECT_NE(o.output.find(fill(b.needle)), std::string::npos) << "the message must name " << fill(b.needle) << ":\n" << o.output;
-  const auto after = snapshot(dir);
-  for (const auto& [path, content] : after) {
-    const auto it = before.find(path);
-    EXPECT_TRUE(it != before.end()) << "written: " << path;
-    if (it != before.end()) {
-      EXPECT_TRUE(it->second == content) << "changed: " << path;
-    }
-  }
-  EXPECT_EQ(before.size(), after.size()) << "files removed";
+  expect_refused_and_nothing_written(b, dir);
   fs::remove_all(dir);
 }
 
 INSTANTIATE_TEST_SUITE_P(Battery, BadInputs, ::testing::ValuesIn(cases()),
                          [](const ::testing::TestParamInfo<BadInput>& i) { return i.param.name; });
 
-TEST(BadInputsBattery, HasAtLeastSixtyCases) { EXPECT_GE(cases().size(), 60u); }
+// A checkpoint that another process is writing (it holds the lock, here the test itself): a
+// --resume is refused, naming the file, and nothing changes (issue 23: it was accepted, and two
+// runs wrote one checkpoint).
+TEST(BadInputsBattery, ACheckpointLockedByAnotherProcessIsRefused) {
+  const fs::path dir = fresh_dir("bad_locked_checkpoint");
+  checkpoint_edited([](std::string t) { return t; })(dir);
+  const fs::path ck = dir / "out" / "reproduce.checkpoint.jsonl";
+  const int fd = ::open(ck.c_str(), O_RDONLY | O_CLOEXEC);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  for (const std::string& args : {kStandRun + " --resume", kStandRun + " --force"}) {
+    SCOPED_TRACE(args);
+    expect_refused_and_nothing_written({"Locked", args, "{d}/out/reproduce.checkpoint.jsonl: another walker process is writing"}, dir);
+  }
+  ::close(fd);
+  // Released, the same resume goes through.
+  EXPECT_EQ(run_walker(fill_case(kStandRun + " --resume", dir)).code, 0);
+  fs::remove_all(dir);
+}
+
+TEST(BadInputsBattery, HasAtLeastOneHundredAndEightyCases) { EXPECT_GE(cases().size(), 180u); }
 
 }  // namespace

@@ -13,6 +13,7 @@
 
 #include "core/config_reader.hpp"
 #include "experiments/spec/experiment_spec.hpp"
+#include "experiments/spec/findings.hpp"
 
 namespace walker {
 namespace {
@@ -260,6 +261,44 @@ TEST(Specs, MalformedSweepsAreRejectedWithTheirPath) {
   EXPECT_NE(spec_error(R"({"id": "x", "sweep": {"speed": [9]}})").find("out of range"), std::string::npos);
   EXPECT_NE(spec_error(R"({"id": "x", "sweep": {"ankle_c": ["feet"]}})").find("ankle_c"), std::string::npos);
   EXPECT_NE(spec_error(R"({"id": "../x", "rows": [{}]})").find("id"), std::string::npos);
+}
+
+// The committed specs keep the rules the reader enforces on every spec (issue 23).
+TEST(Specs, TheThesisColumnsAndTheFindingsTablesOfTheCommittedSpecsHold) {
+  const nlohmann::json tables = thesis_tables();
+  std::vector<ExperimentSpec> specs;
+  for (const auto& t : tables) specs.push_back(read_experiment_spec(spec_path(t.at("id").get<std::string>())));
+  for (const ExperimentSpec& s : specs) EXPECT_NO_THROW(check_thesis_column(s, tables)) << s.id;
+  EXPECT_NO_THROW(check_finding_tables(specs));
+  // Alone, a table whose findings name others refers to tables that are not run.
+  for (const ExperimentSpec& s : specs) {
+    if (s.id == "speed_1.5") {
+      EXPECT_THROW(check_finding_tables({s}), ConfigError);
+    }
+  }
+}
+
+// Specs that would mean something else than they say (issue 23).
+TEST(Specs, SweepsThatWouldRunSomethingElseThanTheySayAreErrors) {
+  const std::string base = R"("base": {"reflexes": {"ankle": true}}, )";
+  auto sweep_error = [&](const std::string& sweep) { return spec_error(R"({"id": "x", )" + base + R"("sweep": )" + sweep + "}"); };
+  EXPECT_NE(sweep_error(R"({"product": [{"B_ankle": [0.1]}, {"B_ankle": [0.2]}]})").find("'B_ankle' is swept by two nodes"),
+            std::string::npos);
+  EXPECT_NE(sweep_error(R"({"zip": [{"B_ankle": [0.1]}, {"product": [{"speed": [1]}, {"B_ankle": [0.2]}]}]})").find("swept by two"),
+            std::string::npos);
+  EXPECT_NE(sweep_error(R"({"B_ankle": {"from": 0.1, "to": 0.2, "steps": 1}})").find("steps 1"), std::string::npos);
+  EXPECT_EQ(spec_from_text(R"({"id": "x", )" + base + R"("sweep": {"B_ankle": {"from": 0.1, "to": 0.1, "steps": 1}}})").rows.size(), 1u);
+  EXPECT_NE(sweep_error(R"({"B_ankle": [0.0, -0.0]})").find("rows[1]"), std::string::npos);
+  EXPECT_NE(sweep_error(R"({"product": [{"B_ankle": {"from": 0, "to": 1, "steps": 200}}, {"speed": {"from": 1, "to": 2, "steps": 200}}]})")
+                .find("makes 40000 rows, more than the 10000"),
+            std::string::npos);
+  EXPECT_EQ(spec_from_text(R"({"id": "x", )" + base +
+                           R"("sweep": {"product": [{"B_ankle": {"from": 0, "to": 1, "steps": 100}}, {"speed": {"from": 1, "to": 2, "steps": 100}}]}})")
+                .rows.size(),
+            10000u);
+  EXPECT_NE(spec_error(R"({"id": ".x", "rows": [{}]})").find("id"), std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "Report", "rows": [{}]})").find("reserved"), std::string::npos);
+  EXPECT_NE(spec_error(R"({"id": "x", "rows": [{"label": "a|b"}]})").find("rows[0].label"), std::string::npos);
 }
 
 TEST(Specs, ValuesThatDoNothingAreErrors) {

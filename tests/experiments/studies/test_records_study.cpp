@@ -47,6 +47,16 @@ TEST(RecordsStudy, QuickRecordIsTypedAndWritten) {
   // The report names each level by its level setting's value (9.81, 5 m/s^2), whatever the id.
   const std::string md = render_records_section(dir.string());
   EXPECT_NE(md.find("| 9.81 "), std::string::npos) << md;
+  EXPECT_NE(records_summary(r.table).find("lowest_gravity: ours "), std::string::npos);
+  EXPECT_NE(records_summary(r.table).find("(thesis 1.635)"), std::string::npos) << records_summary(r.table);
+  std::filesystem::remove_all(dir);
+
+  // "thesis" is optional in a record spec: a record without it (null in the table) is summed up
+  // and reported, not a type_error after the whole ladder (seen: walker records, issue 23).
+  r.table["records"][0]["thesis"] = nullptr;
+  EXPECT_NE(records_summary(r.table).find("(thesis none)"), std::string::npos) << records_summary(r.table);
+  write_records(request, r, ctx, dir.string(), "");
+  EXPECT_NO_THROW(render_records_section(dir.string()));
   std::filesystem::remove_all(dir);
 }
 
