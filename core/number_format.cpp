@@ -55,4 +55,8 @@ bool parse_decimal(const std::string& text, double& value) {
   return true;
 }
 
+std::string padded_text(const std::string& s, std::size_t width) {
+  return s.size() >= width ? s : s + std::string(width - s.size(), ' ');
+}
+
 }  // namespace walker

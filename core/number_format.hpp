@@ -1,5 +1,6 @@
 #pragma once
 // Numbers as text, in the three forms the workbench prints them, and the one form it reads.
+#include <cstddef>
 #include <string>
 
 namespace walker {
@@ -18,5 +19,8 @@ std::string fixed_text(double v, int decimals = 2);
 // that is a typo more often than a number. False (value untouched) when it is not one, or when
 // it overflows to infinity.
 bool parse_decimal(const std::string& text, double& value);
+
+// s with spaces appended up to `width` characters (help tables).
+std::string padded_text(const std::string& s, std::size_t width);
 
 }  // namespace walker

@@ -11,13 +11,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path parent_of(const std::string& path) {
+fs::path output_parent_of(const std::string& path) {
   const fs::path p(path);
   return p.has_parent_path() ? p.parent_path() : fs::path(".");
 }
 
 // The same file: one inode when both exist, else the same absolute, normalised path.
-bool same_file(const std::string& a, const std::string& b) {
+bool same_output_file(const std::string& a, const std::string& b) {
   std::error_code ec;
   if (fs::exists(a, ec) && fs::exists(b, ec)) return fs::equivalent(a, b, ec);
   const fs::path ca = fs::weakly_canonical(fs::absolute(a, ec), ec);
@@ -44,7 +44,7 @@ void require_output_file(const std::string& path, const std::string& option) {
   if (path.empty()) throw UsageError(option + ": empty path");
   const std::string problem = output_file_problem(path);
   if (!problem.empty()) throw UsageError(option + ": '" + path + "' " + problem);
-  const fs::path parent = parent_of(path);
+  const fs::path parent = output_parent_of(path);
   std::error_code ec;
   if (!fs::is_directory(parent, ec)) throw UsageError(option + ": folder '" + parent.string() + "' does not exist");
   if (::access(parent.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + parent.string() + "' is not writable");
@@ -61,7 +61,7 @@ void require_out_folder(const std::string& dir, const std::string& option) {
   }
   if (fs::exists(st)) throw UsageError(option + ": '" + dir + "' exists and is not a folder");
   if (fs::is_symlink(fs::symlink_status(dir, ec))) throw UsageError(option + ": '" + dir + "' is a symbolic link to nothing");
-  const fs::path parent = parent_of(dir);
+  const fs::path parent = output_parent_of(dir);
   if (!fs::is_directory(parent, ec)) throw UsageError(option + ": folder '" + parent.string() + "' does not exist");
   if (::access(parent.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + parent.string() + "' is not writable");
 }
@@ -73,7 +73,7 @@ void require_output_file_in(const std::string& dir, const std::string& name, con
 
 void require_out_subfolder(const std::string& dir, const std::string& option) {
   std::error_code ec;
-  if (!fs::is_directory(parent_of(dir), ec)) return;  // the output folder is made later, empty
+  if (!fs::is_directory(output_parent_of(dir), ec)) return;  // the output folder is made later, empty
   const fs::file_status st = fs::status(dir, ec);
   if (fs::is_directory(st)) {
     if (::access(dir.c_str(), W_OK) != 0) throw UsageError(option + ": folder '" + dir + "' is not writable");
@@ -102,11 +102,11 @@ void require_distinct_paths(const std::vector<NamedPath>& outputs, const std::ve
     const NamedPath& o = outputs[i];
     if (o.path.empty()) continue;
     for (const NamedPath& in : inputs)
-      if (!in.path.empty() && same_file(o.path, in.path))
+      if (!in.path.empty() && same_output_file(o.path, in.path))
         throw UsageError(o.option + ": '" + o.path + "' is also " + in.option + " ('" + in.path +
                          "'): the output would replace what the command reads");
     for (std::size_t k = i + 1; k < outputs.size(); ++k)
-      if (!outputs[k].path.empty() && same_file(o.path, outputs[k].path))
+      if (!outputs[k].path.empty() && same_output_file(o.path, outputs[k].path))
         throw UsageError(o.option + " and " + outputs[k].option + " name the same file ('" + o.path + "', '" +
                          outputs[k].path + "'): one would replace the other");
   }

@@ -2,6 +2,7 @@
 
 #include "core/config_reader.hpp"
 #include "core/fingerprint.hpp"
+#include "core/json_text.hpp"
 
 #include <fcntl.h>
 #include <sys/file.h>
@@ -27,14 +28,10 @@ std::runtime_error io_error(const std::string& what, const std::string& path) {
   return std::runtime_error(what + " '" + path + "': " + std::strerror(errno));
 }
 
-// Invalid UTF-8 (e.g. in an exception message) must not make dump() throw.
-std::string dump(const nlohmann::ordered_json& j) {
-  return j.dump(-1, ' ', false, nlohmann::ordered_json::error_handler_t::replace);
-}
 
 // `text` (one JSON object, dumped) with its integrity check spliced in as the last key: the
 // check covers exactly the text before it, keyed by `key`.
-std::string with_check(const std::string& text, const std::string& key) {
+std::string line_with_check(const std::string& text, const std::string& key) {
   const std::string check = fingerprint_hex(key + "\n" + text);
   return text.substr(0, text.size() - 1) + kCheckKey + check + "\"}\n";
 }
@@ -42,7 +39,7 @@ std::string with_check(const std::string& text, const std::string& key) {
 // Whether `line` (no '\n') ends with a check that matches its text under `key`; `body` gets the
 // text the check covers.
 enum class LineCheck { ok, absent, fails };
-LineCheck verify_check(const std::string& line, const std::string& key) {
+LineCheck line_check(const std::string& line, const std::string& key) {
   const std::size_t at = line.rfind(kCheckKey);
   const std::size_t digits = at == std::string::npos ? 0 : at + std::strlen(kCheckKey);
   if (at == std::string::npos || line.size() != digits + 16 + 2 || line.compare(line.size() - 2, 2, "\"}") != 0)
@@ -62,7 +59,7 @@ std::string header_line(const std::string& hash, const RunIdentity& identity, co
   if (extra.is_object())
     for (const auto& [k, v] : extra.items())
       if (k != "check") h[k] = nlohmann::ordered_json::parse(v.dump());
-  return with_check(dump(h), "");  // the header's own check: it holds the spec hash
+  return line_with_check(dump_lenient(h), "");  // the header's own check: it holds the spec hash
 }
 
 bool params_match(const nlohmann::json& params, const ParamRow& row) {
@@ -89,7 +86,7 @@ std::string checkpoint_record_line(std::size_t row_index, const ParamRow& params
   line["result"] = nlohmann::ordered_json::parse(
       to_json(result).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace));
   if (wall_s >= 0.0) line["wall_s"] = std::round(wall_s * 1e4) / 1e4;  // 0.1 ms is plenty
-  return with_check(dump(line), spec_hash);
+  return line_with_check(dump_lenient(line), spec_hash);
 }
 
 CheckpointContents load_checkpoint(const std::string& path, const std::string& expected_hash,
@@ -158,7 +155,7 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
       if (rows && (!j.contains("rows") || !j["rows"].is_number_unsigned() || j["rows"].get<std::size_t>() != rows->size()))
         refuse("the header claims " + json_excerpt(j.value("rows", nlohmann::json())) + " rows, this run has " +
                std::to_string(rows->size()));
-      if (verify_check(line, "") != LineCheck::ok)
+      if (line_check(line, "") != LineCheck::ok)
         refuse("the header fails its integrity check (edited by hand?); delete the file to start over");
       have_header = true;
       continue;
@@ -189,7 +186,7 @@ CheckpointContents load_checkpoint(const std::string& path, const std::string& e
       refuse(ex.what());
     }
     // Last, so that a broken field is named as such: a record whose text is not what this run wrote.
-    const LineCheck verdict = verify_check(line, expected_hash);
+    const LineCheck verdict = line_check(line, expected_hash);
     if (verdict == LineCheck::absent)
       refuse("the record has no integrity check (not a line this walker wrote); delete the file to start over");
     if (verdict == LineCheck::fails)
@@ -222,7 +219,7 @@ nlohmann::json read_checkpoint_header(const std::string& path) {
     throw std::runtime_error("'" + path + "' is not a walker-search checkpoint");
   if (!j["version"].is_number_integer() || j["version"].get<long long>() != kVersion)
     throw std::runtime_error("checkpoint '" + path + "' line 1: unsupported checkpoint version " + describe_json_value(j["version"]));
-  if (verify_check(line, "") != LineCheck::ok)
+  if (line_check(line, "") != LineCheck::ok)
     throw std::runtime_error("checkpoint '" + path + "' line 1: the header fails its integrity check (edited by hand?)");
   return j;
 }

@@ -40,7 +40,7 @@ bool valid_id(const std::string& id) {
   return true;
 }
 
-std::string lower_case(std::string s) {
+std::string id_in_lower_case(std::string s) {
   for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return s;
 }
@@ -70,7 +70,7 @@ std::string unread_by_kind(SpecKind kind, const std::string& name) {
 
 // The trials a row runs, as a key: every setting's value and, for a stand, the pose and the
 // seconds; -0.0 read as 0.0 (the same trial).
-std::vector<double> trial_key(const TrialSetup& t, const SpecRow& row, SpecKind kind) {
+std::vector<double> row_trial_key(const TrialSetup& t, const SpecRow& row, SpecKind kind) {
   std::vector<double> key;
   for (const Setting& st : t.registry().settings()) key.push_back(t.value(st.name) + 0.0);
   if (kind == SpecKind::stand) {
@@ -128,7 +128,7 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   if (!valid_id(s.id))
     cfg.fail("id", "use letters, digits, '_', '-' and '.' only, starting with a letter or digit (it names the output files)");
   for (const std::string& r : reserved_table_ids())
-    if (lower_case(s.id) == lower_case(r))
+    if (id_in_lower_case(s.id) == id_in_lower_case(r))
       cfg.fail("id", "'" + s.id + "' is reserved: it names a file the commands write beside the tables (" + r + ".*)");
   s.title = cfg.string("title", "");
   if (!one_line_cell(s.title)) cfg.fail("title", "one line without '|' (it heads the table in the report)");
@@ -152,6 +152,7 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   if (s.kind != SpecKind::best_frequency && cfg.has("frequency_grid"))
     cfg.fail("frequency_grid", "does nothing: only a best_frequency spec has a frequency grid");
   s.quick_duration_s = cfg.number("quick_duration_s", 4.0, 0.1, 600.0);
+  s.ensemble = cfg.integer("ensemble", 0, 0, 1000);
 
   for (ConfigReader row : cfg.children("rows")) {
     SpecRow r;
@@ -226,7 +227,7 @@ ExperimentSpec experiment_spec_from_json(const nlohmann::json& doc, const std::s
   // Two rows that run the same trials (B_ankle 0 and -0.0) are one row under two labels.
   std::map<std::vector<double>, std::size_t> trials;
   for (std::size_t i = 0; i < s.rows.size(); ++i) {
-    const auto [it, fresh] = trials.emplace(trial_key(setups[i], s.rows[i], s.kind), i);
+    const auto [it, fresh] = trials.emplace(row_trial_key(setups[i], s.rows[i], s.kind), i);
     if (!fresh)
       throw ConfigError(file, "rows[" + std::to_string(i) + "]",
                         "row '" + s.rows[i].label + "' runs the same trials as rows[" + std::to_string(it->second) + "] ('" +
