@@ -47,7 +47,11 @@ void set_condition_list(OptimizeSettings& s, const std::string& name, const std:
 }
 
 void read_optimize_config(const std::string& path, OptimizeSettings& s) {
-  ConfigReader cfg = ConfigReader::from_file(path);
+  read_optimize_config_doc(load_json_file(path), path, s);
+}
+
+void read_optimize_config_doc(const nlohmann::json& doc, const std::string& file, OptimizeSettings& s) {
+  ConfigReader cfg(doc, file);
   if (cfg.child("condition").has("duration_s"))
     cfg.child("condition").fail("duration_s", "set search_duration_s and final_duration_s instead");
   s.base = read_trial_setup(cfg, s.base);
@@ -63,7 +67,7 @@ void read_optimize_config(const std::string& path, OptimizeSettings& s) {
     if (values.empty()) lists.fail(name, "an empty list (leave the key out for the default)");
     for (std::size_t i = 0; i < values.size(); ++i)
       if (std::find(values.begin(), values.begin() + static_cast<long>(i), values[i]) != values.begin() + static_cast<long>(i))
-        throw ConfigError(path, lists.path_of(name) + "[" + std::to_string(i) + "]", "the value appears twice");
+        throw ConfigError(file, lists.path_of(name) + "[" + std::to_string(i) + "]", "the value appears twice");
     replace_list(s, name, values);
   }
   if (cfg.has("space")) {

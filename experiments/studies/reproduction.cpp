@@ -70,6 +70,8 @@ struct EnsemblePlan {
 EnsemblePlan plan_ensemble(const BatchRequest& r, int members, const std::string& out_dir) {
   EnsemblePlan p;
   if (members <= 0) return p;
+  if (out_dir.empty())
+    throw UsageError("ensemble: its members run with checkpoints in an output folder: give one (--out; from Python, out=)");
   if (r.run.shard.active()) throw UsageError("--ensemble: not with --shard (run the ensemble in one job)");
   p.design = read_ensemble_design(resolve_data_path(r.ensemble_design));
   p.members = draw_members(p.design, static_cast<std::size_t>(members));
@@ -253,12 +255,13 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   require_fragile_acts(chosen, r.run);
   const auto gait = load_gait(r.gait_path);
 
-  require_out_folder(r.out_dir, "--out");
+  const bool writes = !r.out_dir.empty();  // else the tables only, in the outcome
+  if (writes) require_out_folder(r.out_dir, "--out");
   // The tables of earlier runs that the report will use, read now so a broken one stops us first.
   TablesById earlier;
   for (const auto& id : order) {
     const std::string path = r.out_dir + "/" + id + ".json";
-    if (std::find(selected.begin(), selected.end(), id) == selected.end() && fs::exists(path)) {
+    if (writes && std::find(selected.begin(), selected.end(), id) == selected.end() && fs::exists(path)) {
       earlier[id] = read_table(path);
       check_earlier_table(path, earlier[id], all_specs, order);
     }
@@ -279,14 +282,17 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     beside.findings = check_findings(all_specs, beside.tables);
   }
   TableRunOptions run = r.run;
-  run.checkpoint_path = r.out_dir + "/reproduce.checkpoint.jsonl";
-  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.checkpoint_path = writes ? r.out_dir + "/reproduce.checkpoint.jsonl" : "";
+  if (writes && run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   run.keep_checkpoints = r.keep_checkpoint;
-  std::set<std::string> replay_ids = replay_table_ids(r.replays, all_specs, thesis_doc.at("tables"));
-  std::vector<std::string> results = {"REPORT.md"};
-  for (const ExperimentSpec& s : chosen) results.push_back(s.id + ".json");
-  if (r.ensemble > 0) results.push_back("ensemble.json");
-  require_batch_outputs(r.out_dir, results, run, r.force, r.figures, !replay_ids.empty(), r.ensemble > 0);
+  std::set<std::string> replay_ids =
+      writes ? replay_table_ids(r.replays, all_specs, thesis_doc.at("tables")) : std::set<std::string>{};
+  if (writes) {
+    std::vector<std::string> results = {"REPORT.md"};
+    for (const ExperimentSpec& s : chosen) results.push_back(s.id + ".json");
+    if (r.ensemble > 0) results.push_back("ensemble.json");
+    require_batch_outputs(r.out_dir, results, run, r.force, r.figures, !replay_ids.empty(), r.ensemble > 0);
+  }
   if (!replay_ids.empty()) {
     try {
       load_three_js(r.three_js_path);  // before the trials, not after them
@@ -300,7 +306,7 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   const EnsemblePlan ensemble = plan_ensemble(r, r.ensemble, r.out_dir);
 
   // Everything is checked: only now may the folder appear.
-  make_out_folder(r.out_dir, "--out");
+  if (writes) make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = chosen;
   out.run = run_tables(chosen, thesis_doc.at("tables"), gait, run);
@@ -316,6 +322,10 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
   for (size_t i = 0; i < chosen.size(); ++i) {
     auto table = table_with_context(chosen[i], out.run.tables[i], run, out.run.identity);
     if (member_rows.count(chosen[i].id)) annotate_table_with_ensemble(table, member_rows[chosen[i].id], ensemble.members);
+    if (!writes) {
+      out.tables.push_back(table);
+      continue;
+    }
     if (replay_ids.count(chosen[i].id)) {
       table["replays"] = write_table_replays(chosen[i], out.run.tables[i], gait, r.out_dir, r.three_js_path);
       for (const auto& e : table["replays"]) out.written.push_back(e["file"].get<std::string>());
@@ -323,7 +333,9 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
     write_result_table(r.out_dir + "/" + chosen[i].id + ".json", table);
     out.written.push_back(chosen[i].id + ".json");
     all[chosen[i].id] = table;
+    out.tables.push_back(table);
   }
+  if (!writes) return out;
   out.findings = check_findings(all_specs, all);
   if (ensemble.active()) {
     write_ensemble(ensemble, members, all_specs, all, run, r.out_dir + "/ensemble.json");
@@ -358,7 +370,8 @@ BatchOutcome reproduce(const ReproduceRequest& r) {
 }
 
 BatchOutcome run_sweep(const SweepRequest& r) {
-  const ExperimentSpec spec = read_experiment_spec(r.spec_path);
+  const ExperimentSpec spec =
+      r.spec_doc.is_null() ? read_experiment_spec(r.spec_path) : experiment_spec_from_json(r.spec_doc, r.spec_path);
   nlohmann::json thesis_tables = nlohmann::json::array();
   if (!spec.thesis_table.empty()) {
     const nlohmann::json doc = load_json_file(resolve_data_path(r.tables_path));
@@ -370,20 +383,23 @@ BatchOutcome run_sweep(const SweepRequest& r) {
   require_model_acts({spec}, r.run.model);
   require_fragile_acts({spec}, r.run);
   const auto gait = load_gait(r.gait_path);
-  require_out_folder(r.out_dir, "--out");
+  const bool writes = !r.out_dir.empty();  // else the table only, in the outcome
+  if (writes) require_out_folder(r.out_dir, "--out");
   TableRunOptions run = r.run;
-  run.checkpoint_path = r.out_dir + "/" + spec.id + ".checkpoint.jsonl";
-  if (run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
+  run.checkpoint_path = writes ? r.out_dir + "/" + spec.id + ".checkpoint.jsonl" : "";
+  if (writes && run.shard.active()) run.checkpoint_path = shard_checkpoint_path(run.checkpoint_path, run.shard);
   run.keep_checkpoints = r.keep_checkpoint;
   run.progress_label = spec.id;
   const int ensemble_members = r.ensemble > 0 ? r.ensemble : spec.ensemble;
-  std::vector<std::string> results = {spec.id + ".json", spec.id + ".md"};
-  if (r.figures) results.push_back(spec.id + ".svg");
-  if (ensemble_members > 0) results.push_back(spec.id + ".ensemble.json");
-  require_batch_outputs(r.out_dir, results, run, r.force, false, false, ensemble_members > 0);
+  if (writes) {
+    std::vector<std::string> results = {spec.id + ".json", spec.id + ".md"};
+    if (r.figures) results.push_back(spec.id + ".svg");
+    if (ensemble_members > 0) results.push_back(spec.id + ".ensemble.json");
+    require_batch_outputs(r.out_dir, results, run, r.force, false, false, ensemble_members > 0);
+  }
   const EnsemblePlan ensemble = plan_ensemble(r, ensemble_members, r.out_dir);
 
-  make_out_folder(r.out_dir, "--out");
+  if (writes) make_out_folder(r.out_dir, "--out");
   BatchOutcome out;
   out.specs = {spec};
   out.run = run_tables(out.specs, thesis_tables, gait, run);
@@ -395,10 +411,12 @@ BatchOutcome run_sweep(const SweepRequest& r) {
     write_ensemble(ensemble, members, out.specs, {{spec.id, table}}, run, r.out_dir + "/" + spec.id + ".ensemble.json");
     out.written.push_back(spec.id + ".ensemble.json");
   }
+  out.tables.push_back(table);
+  TablesById by_id = {{spec.id, table}};
+  out.findings = check_findings(out.specs, by_id);
+  if (!writes) return out;
   write_result_table(r.out_dir + "/" + spec.id + ".json", table);
   out.written.push_back(spec.id + ".json");
-  TablesById tables = {{spec.id, table}};
-  out.findings = check_findings(out.specs, tables);
   std::string figure;
   if (r.figures) {
     figure = spec.id + ".svg";
