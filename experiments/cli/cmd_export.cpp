@@ -40,7 +40,10 @@ int cmd_export(const Args& argv) {
   if (table_path.empty()) throw UsageError("missing the table to export (walker export TABLE.json --csv)");
   if (!args.flag("csv")) throw UsageError("choose the format: --csv (the only one so far)");
   const std::string out = args.text("out");
-  if (!out.empty()) require_writable_parent(out, "--out");
+  if (!out.empty()) {
+    require_output_file(out, "--out");
+    require_distinct_paths({{"--out", out}}, {{"the table", table_path}});
+  }
   const std::string csv = trials_csv(table_trials(read_table_file(table_path), table_path));
   if (out.empty()) {
     std::cout << csv;

@@ -20,7 +20,8 @@ int cmd_findings(const Args& argv) {
       OptionSpec::text("out", d.out_dir, "results folder: <out>/finding_searches.json"),
       OptionSpec::whole({"budget", "1", 0, 0, 100000, "evaluations per search (0: the design's)"}),
       OptionSpec::whole({"threads", "1", 0, 0, 256, "worker threads (0 = all cores); no effect on results"}),
-      OptionSpec::flag("quick", "smoke version: budget 4, 3-4 s trials, 2 check phases")};
+      OptionSpec::flag("quick", "smoke version: budget 4, 3-4 s trials, 2 check phases"),
+      OptionSpec::flag("force", "replace the finding_searches.json of an earlier run in --out")};
   const CliArgs args(argv, specs);
   if (print_help_if_asked(args, "walker findings [options]",
                           "Each finding of the thesis as searches for gains tuned to this robot (the design\n"
@@ -39,6 +40,7 @@ int cmd_findings(const Args& argv) {
   r.members = args.integer("members");
   if (args.has("ensemble") && r.members == 0) throw UsageError("--ensemble does nothing with --members 0");
   r.out_dir = args.text("out");
+  r.force = args.flag("force");
   r.options.budget = args.integer("budget");
   r.options.threads = args.integer("threads");
   r.options.quick = args.flag("quick");

@@ -225,7 +225,7 @@ std::string module_optimize(const std::string& text, const std::string& name, co
                             const std::string& gait_path) {
   walker::OptimizeSettings s;
   walker::read_optimize_config_doc(walker::parse_json_text(text, name), name, s);
-  if (!out.empty()) walker::require_writable_parent(out, "out");
+  if (!out.empty()) walker::require_output_file(out, "out");
   walker::GainSearchSpec spec = walker::make_gain_search_spec(s);
   walker::TrialContext ctx;
   ctx.gait = walker::load_gait(gait_path.empty() ? walker::default_gait_path() : gait_path);

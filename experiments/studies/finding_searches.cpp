@@ -8,6 +8,7 @@
 #include "core/statistics.hpp"
 #include "experiments/spec/experiment_spec.hpp"
 #include "core/data_paths.hpp"
+#include "core/earlier_results.hpp"
 #include "core/output_folder.hpp"
 #include "core/usage_error.hpp"
 #include "experiments/studies/gain_objective.hpp"
@@ -216,6 +217,8 @@ ojson run_finding_search_study(const FindingSearchRequest& r) {
   }
   const auto gait = load_gait(r.gait_path);
   require_out_folder(r.out_dir, "--out");
+  require_output_file_in(r.out_dir, "finding_searches.json", "--out");
+  require_no_earlier_results({r.out_dir + "/finding_searches.json"}, r.force, r.options.quick, "--out");
   const ojson body = run_finding_searches(design, models, gait, r.options);  // named: items() must not outlive it
   make_out_folder(r.out_dir, "--out");
   RunContext ctx = make_run_context({{"design", design.source}, {"members", r.members}, {"quick", r.options.quick}},

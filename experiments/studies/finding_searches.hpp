@@ -77,6 +77,7 @@ struct FindingSearchRequest {
   std::string ensemble_path = "results/ensemble/ensemble.json";
   int members = 2;  // the most likely robots searched besides the default (0 = the default alone)
   std::string out_dir = "results";
+  bool force = false;  // replace the finding_searches.json of an earlier run
   FindingSearchOptions options;
   std::string command;
 };
